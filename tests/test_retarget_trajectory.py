@@ -81,3 +81,35 @@ def test_bad_configuration_is_refused():
         TrajectoryRetargeter(hand="inspire", config=TrajectoryConfig(scale=0.0))
     with pytest.raises(ValueError, match="max_iterations"):
         TrajectoryRetargeter(hand="inspire", config=TrajectoryConfig(max_iterations=0))
+
+
+@pytest.mark.parametrize("hand", available_hands())
+def test_kinematics_match_the_plant_and_finite_differences(hand):
+    """The stacked per-body kinematics keep each correspondence on its own row."""
+    rt = TrajectoryRetargeter(hand=hand)
+    lo, hi = rt.bounds
+    u = lo + 0.4 * (hi - lo)
+    points, J = rt._fk(u)
+    plant, ctx = rt._plant, rt._context
+    plant.SetPositions(ctx, rt.joint_positions(u))
+    for n, frame in enumerate(rt._frames):
+        p = plant.CalcPointsPositions(ctx, frame, np.zeros(3), plant.world_frame()).ravel()
+        assert points[n] == pytest.approx(p, abs=1e-12), frame.name()
+    h = 1e-6
+    for i in range(len(u)):
+        du = np.zeros(len(u))
+        du[i] = h
+        fd = (rt._fk(u + du)[0] - rt._fk(u - du)[0]).reshape(-1) / (2 * h)
+        assert J[:, i] == pytest.approx(fd, abs=1e-6)
+
+
+def test_reported_errors_are_the_true_errors(trajectory_result):
+    """The error of each frame is measured at its final joints (no stale prediction)."""
+    rt, frames = trajectory_result
+    seq = closing_sequence()
+    for human, r in list(zip(seq, frames, strict=True))[::7]:
+        points, _ = rt._fk(r.q_actuated)
+        t = rt.targets_H(human)
+        for finger, row in rt._tip_rows.items():
+            true = np.linalg.norm(points[row] - t[row])
+            assert r.fingertip_error_m[finger] == pytest.approx(true, abs=2e-6)

@@ -36,11 +36,18 @@ class TrajectoryConfig:
     smoothing: float = 1e-4
     # Scale on the spec weights of correspondences that are not fingertips.
     intermediate_weight: float = 1.0
-    # Gauss-Newton iterations per frame at most, and the step (rad) that ends them.
-    max_iterations: int = 6
+    # Levenberg-Marquardt iterations per frame at most (rejected trial steps count too).
+    max_iterations: int = 8
+    # A joint step below this (rad), or an accepted step moving no correspondence point more
+    # than tip_tolerance (m), ends the frame.
     step_tolerance: float = 1e-3
-    # Levenberg-Marquardt damping (m²).
-    damping: float = 1e-7
+    tip_tolerance: float = 2e-4
+    # An accepted step lowering the cost by less than this fraction also ends the frame (the
+    # large-residual case: a finger that cannot reach its target converges only linearly).
+    cost_tolerance: float = 1e-2
+    # Initial Levenberg-Marquardt damping (m²); it grows tenfold on a step that raises the
+    # cost and shrinks threefold (down to this value) on one that lowers it.
+    damping: float = 1e-6
     # Largest change of any joint in one iteration (rad).
     max_step: float = 0.2
 
@@ -115,21 +122,28 @@ class TrajectoryRetargeter:
         base_of[0] = 0
         self._bases = np.array([base_of[k] for k in self._keypoints])
         self._keypoints = np.array(self._keypoints)
-        # group the frames by body: one kinematics call per body for all its points
+        # group the frames by body: one kinematics call per body for all its points, and the
+        # correspondences reordered body by body so the calls' outputs stack in row order
         groups: dict[int, list[int]] = {}
         for n, frame in enumerate(self._frames):
             groups.setdefault(int(frame.body().index()), []).append(n)
+        order = [n for rows in groups.values() for n in rows]
+        self._frames = [self._frames[n] for n in order]
+        self._keypoints, self._bases = self._keypoints[order], self._bases[order]
+        self._sqrt_w = np.sqrt(np.repeat(np.asarray(self._weights)[order], 3))
+        self._tip_rows = {f: order.index(n) for f, n in self._tip_rows.items()}
         self._groups = [
             (
-                self._frames[rows[0]].body().body_frame(),
+                self._frames[order.index(rows[0])].body().body_frame(),
                 np.column_stack(
-                    [self._frames[r].GetFixedPoseInBodyFrame().translation() for r in rows]
+                    [
+                        self._frames[order.index(r)].GetFixedPoseInBodyFrame().translation()
+                        for r in rows
+                    ]
                 ),
-                np.array(rows),
             )
             for rows in groups.values()
         ]
-        self._rows3 = np.arange(3 * len(self._frames)).reshape(-1, 3)
 
     @property
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -148,52 +162,64 @@ class TrajectoryRetargeter:
         k = human.keypoints
         base = k[self._bases]
         points = base + self._scale * (k[self._keypoints] - base)
-        X_HF = self._X_HM.multiply(human.X_FM.inverse())
-        return (X_HF.rotation().matrix() @ points.T).T + X_HF.translation()
+        X_HF = self._X_HM.multiply(human.X_FM.inverse()).GetAsMatrix34()
+        return points @ X_HF[:, :3].T + X_HF[:, 3]
 
     def _fk(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Correspondence points in H, shape (n, 3), and d(points)/du, shape (3n, nu)."""
         p, ctx = self._plant, self._context
         p.SetPositions(ctx, self._S @ u + self._s0)
-        world = p.world_frame()
-        points = np.empty((len(self._frames), 3))
-        J = np.empty((3 * len(self._frames), len(u)))
-        for body_frame, p_BQ, rows in self._groups:  # one call per body, all its points
-            points[rows] = p.CalcPointsPositions(ctx, body_frame, p_BQ, world).T
-            Jq = p.CalcJacobianTranslationalVelocity(
-                ctx, JacobianWrtVariable.kQDot, body_frame, p_BQ, world, world
-            )
-            J[self._rows3[rows].reshape(-1)] = Jq @ self._S
-        return points, J
+        world, kqdot = p.world_frame(), JacobianWrtVariable.kQDot
+        points = [p.CalcPointsPositions(ctx, frame, p_BQ, world) for frame, p_BQ in self._groups]
+        # each Jacobian is (3k, nq) with rows point by point, x y z
+        J = [
+            p.CalcJacobianTranslationalVelocity(ctx, kqdot, frame, p_BQ, world, world)
+            for frame, p_BQ in self._groups
+        ]
+        return np.hstack(points).T, np.vstack(J) @ self._S
 
     def step(self, human: HumanHand) -> FrameResult:
         """Retargets one frame, warm-started from the previous one."""
         start = time.perf_counter()
+        cfg, lam, sqrt_w = self.config, self.config.smoothing, self._sqrt_w
         target = self.targets_H(human).reshape(-1)
-        u, u_prev = self._u.copy(), self._u.copy()
-        lam = self.config.smoothing
-        iterations, converged = 0, False
-        for iteration in range(1, self.config.max_iterations + 1):
-            iterations = iteration
-            points, J = self._fk(u)
-            r = self._sqrt_w * (points.reshape(-1) - target)
-            Jw = self._sqrt_w[:, None] * J
-            H = Jw.T @ Jw + (lam + self.config.damping) * np.eye(len(u))
-            g = Jw.T @ r + lam * (u - u_prev)
-            du = -np.linalg.solve(H, g)
-            largest = np.max(np.abs(du))
-            if largest > self.config.max_step:  # a trust region keeps Gauss-Newton sane
-                du *= self.config.max_step / largest
+        u_prev = self._u
+        u = u_prev.copy()
+        points, J = self._fk(u)
+        r = sqrt_w * (points.reshape(-1) - target)
+        cost = r @ r  # the objective: weighted residuals + smoothing (zero at u_prev)
+        mu, diagonal = cfg.damping, np.diag_indices(len(u))
+        iterations = 0
+        while iterations < cfg.max_iterations:
+            iterations += 1
+            Jw = sqrt_w[:, None] * J
+            H = Jw.T @ Jw
+            H[diagonal] += lam + mu
+            du = -np.linalg.solve(H, Jw.T @ r + lam * (u - u_prev))
+            largest = np.abs(du).max()
+            if largest > cfg.max_step:  # a trust region keeps Gauss-Newton sane
+                du *= cfg.max_step / largest
             u_new = np.clip(u + du, self._lo, self._hi)
-            converged = np.max(np.abs(u_new - u)) < self.config.step_tolerance
-            if converged:
-                # the last step is tiny: its first-order prediction is the new position
-                # (second-order error < 1e-6 m), no need for another kinematics pass
-                points = points + (J @ (u_new - u)).reshape(-1, 3)
-            u = u_new
-            if converged:
+            step = u_new - u
+            if np.abs(step).max() < cfg.step_tolerance:
+                # a tiny last step: its first-order prediction is the new position (second-order
+                # error < 1e-6 m), no need for another kinematics pass
+                points = points + (J @ step).reshape(-1, 3)
+                u = u_new
                 break
-        if not converged:
-            points, _ = self._fk(u)
+            points_new, J_new = self._fk(u_new)
+            r_new = sqrt_w * (points_new.reshape(-1) - target)
+            d = u_new - u_prev
+            cost_new = r_new @ r_new + lam * (d @ d)
+            if cost_new >= cost:  # rejected: damp harder, same linearisation
+                mu *= 10.0
+                continue
+            moved = np.abs(points_new - points).max()
+            small_gain = cost - cost_new < cfg.cost_tolerance * cost
+            u, points, J, r, cost = u_new, points_new, J_new, r_new, cost_new
+            mu = max(mu / 3.0, cfg.damping)
+            if moved < cfg.tip_tolerance or small_gain:
+                break
         self._u = u
         elapsed = time.perf_counter() - start
         t = target.reshape(-1, 3)
