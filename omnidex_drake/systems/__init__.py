@@ -2,6 +2,19 @@
 
 from omnidex_drake.systems.body_pose import BodyPoseSource
 from omnidex_drake.systems.finger_force_sensor import FingerForceSensor
+from omnidex_drake.systems.force_aware_controller import ForceAwareHandController
+from omnidex_drake.systems.grasp_phase import HandMode, Phase, hand_mode
+from omnidex_drake.systems.grasp_sequencer import GraspSequencer, SequencerConfig
 from omnidex_drake.systems.sim_hand_servo import SimHandServo
 
-__all__ = ["BodyPoseSource", "FingerForceSensor", "SimHandServo"]
+__all__ = [
+    "BodyPoseSource",
+    "FingerForceSensor",
+    "ForceAwareHandController",
+    "GraspSequencer",
+    "HandMode",
+    "Phase",
+    "SequencerConfig",
+    "SimHandServo",
+    "hand_mode",
+]

@@ -1,0 +1,148 @@
+"""``ForceAwareHandController``: closes the fingers from q_pre toward q_squeeze and stops each
+finger where its measured force reaches its target (paper Sec. III-D, Eq. 3).
+
+In the CLOSE mode (see ``grasp_phase.hand_mode``) a closing progress s rises from 0 to 1 at
+``1 / close_time`` per second and every actuator's reference is q_pre + s·(q_squeeze − q_pre).
+Per finger, the first update at which ``force_measured`` ≥ F_target locks the finger: the
+measured positions of its actuators (clamped to the q_pre–q_squeeze segment) become its held
+target, for the rest of the grasp. A finger that never reaches its target ends at q_squeeze.
+With ``force_feedback=False`` no finger ever locks: open-loop position control to q_squeeze,
+the paper's "without force" ablation (Table III). Every command lies, per actuator, between
+q_pre and q_squeeze and inside the joint limits; nothing is ever commanded past q_squeeze.
+"""
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+
+from omnidex_drake.systems.grasp_phase import HandMode, Phase, hand_mode
+
+
+class ForceAwareHandController(LeafSystem):
+    """Per-finger force-threshold closing.
+
+    .. pydrake_system::
+
+        name: ForceAwareHandController
+        input_ports:
+        - phase
+        - position_measured
+        - force_measured
+        output_ports:
+        - position
+        - locked
+        - progress
+
+    ``phase`` is the sequencer's ``Phase`` value (1-vector); ``position_measured`` and the
+    output ``position`` have one entry per actuator (rad, hand spec order); ``force_measured``
+    and ``locked`` (1.0 = locked) one per finger (N, spec finger order); ``progress`` is the
+    closing progress s ∈ [0, 1]. ``actuator_finger`` maps each actuator to its finger (-1: no
+    finger, e.g. a wrist: it follows the reference, which is constant when q_pre = q_squeeze
+    there). Updated every ``update_period`` s (the controller rate); outputs are state, so they
+    lag the inputs by one period as on a real controller. Discrete state: [s, mode, locked (nf),
+    held position (nu), last command (nu)].
+    """
+
+    def __init__(
+        self,
+        *,
+        q_initial: np.ndarray,
+        q_pre: np.ndarray,
+        q_squeeze: np.ndarray,
+        lower: np.ndarray,
+        upper: np.ndarray,
+        target_force: np.ndarray,
+        actuator_finger: list[int],
+        close_time: float,
+        update_period: float,
+        force_feedback: bool = True,
+    ):
+        super().__init__()
+        arrays = [np.asarray(v, float) for v in (q_initial, q_pre, q_squeeze, lower, upper)]
+        q_initial, q_pre, q_squeeze, lower, upper = arrays
+        n = len(q_pre)
+        if any(v.shape != (n,) for v in arrays) or len(actuator_finger) != n:
+            raise ValueError(
+                "ForceAwareHandController: q_initial, q_pre, q_squeeze, lower, upper and "
+                f"actuator_finger must all have {n} entries (one per actuator)"
+            )
+        for name, v in zip(("q_initial", "q_pre", "q_squeeze"), arrays[:3], strict=True):
+            if not np.all(np.isfinite(v)):
+                raise ValueError(f"ForceAwareHandController: {name} has NaN or infinity: {v}")
+        target_force = np.asarray(target_force, float)
+        if target_force.ndim != 1 or not np.all(np.isfinite(target_force) & (target_force > 0)):
+            raise ValueError(
+                f"ForceAwareHandController: target_force must be positive and finite per "
+                f"finger, got {target_force}"
+            )
+        finger = np.asarray(actuator_finger, int)
+        nf = len(target_force)
+        if np.any(finger >= nf) or np.any(finger < -1):
+            raise ValueError("ForceAwareHandController: actuator_finger index out of range")
+        if not (close_time > 0 and update_period > 0):
+            raise ValueError("ForceAwareHandController: close_time and update_period must be > 0")
+        clamp = lambda q: np.clip(q, lower, upper)  # noqa: E731
+        self._q_initial, self._q_pre, self._q_sq = clamp(q_initial), clamp(q_pre), clamp(q_squeeze)
+        self._seg_lo = np.minimum(self._q_pre, self._q_sq)
+        self._seg_hi = np.maximum(self._q_pre, self._q_sq)
+        self._target, self._finger, self._nf, self._n = target_force, finger, nf, n
+        self._rate = update_period / close_time
+        self._feedback = bool(force_feedback)
+        # the actuators of each finger
+        self._members = [np.flatnonzero(finger == f) for f in range(nf)]
+
+        self._phase = self.DeclareVectorInputPort("phase", 1)
+        self._position_measured = self.DeclareVectorInputPort("position_measured", n)
+        self._force_measured = self.DeclareVectorInputPort("force_measured", nf)
+        x0 = np.concatenate(
+            [[0.0, float(HandMode.HOLD_INITIAL)], np.zeros(nf), self._q_initial, self._q_initial]
+        )
+        self._state = self.DeclareDiscreteState(x0)
+        self.DeclarePeriodicDiscreteUpdateEvent(update_period, 0.0, self._update)
+        self.DeclareVectorOutputPort("position", n, self._calc_position, {self.xd_ticket()})
+        self.DeclareVectorOutputPort("locked", nf, self._calc_locked, {self.xd_ticket()})
+        self.DeclareVectorOutputPort("progress", 1, self._calc_progress, {self.xd_ticket()})
+
+    # -- state layout ---------------------------------------------------------------------
+    def _split(self, x: np.ndarray):
+        nf, n = self._nf, self._n
+        return x[0], int(round(x[1])), x[2 : 2 + nf] > 0.5, x[2 + nf : 2 + nf + n], x[2 + nf + n :]
+
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        s, _, locked, held, last = self._split(context.get_discrete_state(self._state).value())
+        held, locked = held.copy(), locked.copy()
+        mode = hand_mode(Phase(int(round(self._phase.Eval(context)[0]))))
+        if mode is HandMode.HOLD_INITIAL:
+            cmd = self._q_initial
+        elif mode in (HandMode.OPEN, HandMode.RELEASE):
+            s, locked[:] = 0.0, False
+            cmd = self._q_pre
+        elif mode is HandMode.FREEZE:
+            cmd = last
+        else:  # CLOSE
+            if self._feedback:
+                force = self._force_measured.Eval(context)
+                if not np.all(np.isfinite(force)):
+                    raise ValueError(f"hand.force_measured contains NaN or infinity: {force}")
+                q_meas = self._position_measured.Eval(context)
+                for f in np.flatnonzero(~locked & (force >= self._target)):
+                    m = self._members[f]
+                    held[m] = q_meas[m]  # paper Eq. 3: the current position becomes the target
+                    locked[f] = True
+            s = min(1.0, s + self._rate)
+            cmd = self._q_pre + s * (self._q_sq - self._q_pre)
+            is_locked = np.where(self._finger >= 0, locked[np.maximum(self._finger, 0)], False)
+            cmd = np.where(is_locked, held, cmd)
+        # never past q_squeeze, never outside the limits (q_pre, q_squeeze are clamped)
+        cmd = np.clip(cmd, self._seg_lo, self._seg_hi) if mode is HandMode.CLOSE else cmd
+        x = np.concatenate([[s, float(mode)], locked.astype(float), held, cmd])
+        discrete_state.set_value(int(self._state), x)
+
+    def _calc_position(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(self._split(context.get_discrete_state(self._state).value())[4])
+
+    def _calc_locked(self, context: Context, output: BasicVector) -> None:
+        locked = self._split(context.get_discrete_state(self._state).value())[2]
+        output.SetFromVector(locked.astype(float))
+
+    def _calc_progress(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector([self._split(context.get_discrete_state(self._state).value())[0]])

@@ -1,0 +1,160 @@
+"""ForceAwareHandController: per-finger locking at F_target, holding, never past q_squeeze."""
+
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+
+from omnidex_drake.systems.force_aware_controller import ForceAwareHandController
+from omnidex_drake.systems.grasp_phase import Phase
+
+# three actuators: finger 0 has actuators 0 and 1, finger 1 has actuator 2 (closing negative)
+Q_PRE = np.array([0.0, 0.1, 0.0])
+Q_SQ = np.array([1.0, 0.9, -1.2])
+LOWER, UPPER = np.array([0.0, 0.0, -1.5]), np.array([1.5, 1.5, 0.0])
+
+
+def make(force_feedback=True, close_time=1.0):
+    c = ForceAwareHandController(
+        q_initial=np.array([0.2, 0.2, -0.1]),
+        q_pre=Q_PRE,
+        q_squeeze=Q_SQ,
+        lower=LOWER,
+        upper=UPPER,
+        target_force=np.array([2.0, 3.0]),
+        actuator_finger=[0, 0, 1],
+        close_time=close_time,
+        update_period=0.01,
+        force_feedback=force_feedback,
+    )
+    sim = Simulator(c)
+    ctx = sim.get_mutable_context()
+    c.GetInputPort("phase").FixValue(ctx, [float(Phase.MOVE_TO_PREGRASP)])
+    c.GetInputPort("position_measured").FixValue(ctx, np.zeros(3))
+    c.GetInputPort("force_measured").FixValue(ctx, np.zeros(2))
+    sim.Initialize()
+    return c, sim, ctx
+
+
+def out(c, ctx, name="position"):
+    return c.GetOutputPort(name).Eval(ctx).copy()
+
+
+def set_inputs(c, ctx, *, phase=None, q=None, f=None):
+    if phase is not None:
+        c.GetInputPort("phase").FixValue(ctx, [float(phase)])
+    if q is not None:
+        c.GetInputPort("position_measured").FixValue(ctx, np.asarray(q, float))
+    if f is not None:
+        c.GetInputPort("force_measured").FixValue(ctx, np.asarray(f, float))
+
+
+def test_holds_initial_then_opens_to_q_pre():
+    c, sim, ctx = make()
+    sim.AdvanceTo(0.1)
+    assert out(c, ctx) == pytest.approx([0.2, 0.2, -0.1])
+    set_inputs(c, ctx, phase=Phase.OPEN)
+    sim.AdvanceTo(0.2)
+    assert out(c, ctx) == pytest.approx(Q_PRE)
+
+
+def test_fingers_lock_independently_and_hold():
+    c, sim, ctx = make()
+    set_inputs(c, ctx, phase=Phase.OPEN)
+    sim.AdvanceTo(0.1)
+    set_inputs(c, ctx, phase=Phase.CLOSE)
+    sim.AdvanceTo(0.4)  # ~30 % closed, no force yet
+    cmd = out(c, ctx)
+    assert np.all(np.abs(cmd - Q_PRE) > 0.1)
+    assert out(c, ctx, "locked") == pytest.approx([0.0, 0.0])
+    # finger 0 touches: its force crosses 2 N at the measured position
+    q_touch = np.array([0.3, 0.35, -0.4])
+    set_inputs(c, ctx, q=q_touch, f=[2.5, 0.5])
+    sim.AdvanceTo(0.42)
+    assert out(c, ctx, "locked") == pytest.approx([1.0, 0.0])
+    cmd = out(c, ctx)
+    assert cmd[:2] == pytest.approx(q_touch[:2])  # paper Eq. 3: hold the current position
+    # finger 1 keeps closing; finger 0 stays put even when its force drops again
+    set_inputs(c, ctx, f=[0.0, 0.5])
+    sim.AdvanceTo(0.7)
+    cmd2 = out(c, ctx)
+    assert cmd2[:2] == pytest.approx(q_touch[:2])
+    assert cmd2[2] < cmd[2] - 0.2
+    # finger 1 locks later at its own target
+    set_inputs(c, ctx, q=[0.3, 0.35, -0.8], f=[0.0, 3.1])
+    sim.AdvanceTo(0.72)
+    assert out(c, ctx, "locked") == pytest.approx([1.0, 1.0])
+    assert out(c, ctx)[2] == pytest.approx(-0.8)
+    # lifting keeps the locks
+    set_inputs(c, ctx, phase=Phase.LIFT, f=[0.0, 0.0])
+    sim.AdvanceTo(1.5)
+    assert out(c, ctx) == pytest.approx([0.3, 0.35, -0.8])
+
+
+def test_never_commands_past_q_squeeze():
+    c, sim, ctx = make(close_time=0.3)
+    set_inputs(c, ctx, phase=Phase.CLOSE)
+    # a measured position beyond q_squeeze (overshoot) at the moment of locking is clamped
+    set_inputs(c, ctx, q=[1.4, 1.2, -1.4])
+    sim.AdvanceTo(0.5)
+    assert out(c, ctx) == pytest.approx(Q_SQ)
+    assert out(c, ctx, "progress")[0] == pytest.approx(1.0)
+    set_inputs(c, ctx, f=[5.0, 5.0])
+    for t in np.arange(0.51, 1.0, 0.05):
+        sim.AdvanceTo(t)
+        cmd = out(c, ctx)
+        assert np.all(cmd >= np.minimum(Q_PRE, Q_SQ) - 1e-12)
+        assert np.all(cmd <= np.maximum(Q_PRE, Q_SQ) + 1e-12)
+        assert np.all((cmd >= LOWER) & (cmd <= UPPER))
+
+
+def test_without_force_feedback_it_closes_to_q_squeeze():
+    c, sim, ctx = make(force_feedback=False)
+    set_inputs(c, ctx, phase=Phase.CLOSE, f=[50.0, 50.0])
+    sim.AdvanceTo(1.2)
+    assert out(c, ctx, "locked") == pytest.approx([0.0, 0.0])
+    assert out(c, ctx) == pytest.approx(Q_SQ)
+
+
+def test_release_after_a_failure_opens_and_timeout_freezes():
+    c, sim, ctx = make()
+    set_inputs(c, ctx, phase=Phase.CLOSE)
+    sim.AdvanceTo(0.5)
+    set_inputs(c, ctx, phase=Phase.FAILED_DROPPED)
+    sim.AdvanceTo(0.6)
+    assert out(c, ctx) == pytest.approx(Q_PRE)
+    c, sim, ctx = make()
+    set_inputs(c, ctx, phase=Phase.CLOSE)
+    sim.AdvanceTo(0.5)
+    frozen = out(c, ctx)
+    set_inputs(c, ctx, phase=Phase.FAILED_TIMEOUT, f=[9.0, 9.0])
+    sim.AdvanceTo(0.8)
+    assert out(c, ctx) == pytest.approx(frozen)
+
+
+def test_bad_parameters_are_refused():
+    kw = dict(
+        q_initial=np.zeros(3),
+        q_pre=Q_PRE,
+        q_squeeze=Q_SQ,
+        lower=LOWER,
+        upper=UPPER,
+        target_force=np.array([2.0, 3.0]),
+        actuator_finger=[0, 0, 1],
+        close_time=1.0,
+        update_period=0.01,
+    )
+    with pytest.raises(ValueError, match="q_squeeze has NaN"):
+        ForceAwareHandController(**{**kw, "q_squeeze": np.array([1.0, np.nan, 0.0])})
+    with pytest.raises(ValueError, match="target_force must be positive"):
+        ForceAwareHandController(**{**kw, "target_force": np.array([2.0, -1.0])})
+    with pytest.raises(ValueError, match="one per actuator"):
+        ForceAwareHandController(**{**kw, "q_pre": np.zeros(2)})
+    with pytest.raises(ValueError, match="out of range"):
+        ForceAwareHandController(**{**kw, "actuator_finger": [0, 0, 2]})
+
+
+def test_nan_force_is_an_error():
+    c, sim, ctx = make()
+    set_inputs(c, ctx, phase=Phase.CLOSE, f=[np.nan, 0.0])
+    with pytest.raises(ValueError, match="force_measured contains NaN"):
+        sim.AdvanceTo(0.05)

@@ -1,0 +1,52 @@
+"""The physics default of the target grip force."""
+
+import pytest
+
+from omnidex_drake.generation import TargetForceConfig, physics_target_force
+from omnidex_drake.objects import load_object_spec
+
+
+def test_balances_the_weight_with_the_safety_factor():
+    can = load_object_spec("can")
+    f = physics_target_force(mass_kg=can.mass_kg, friction=can.friction, num_contacts=5)
+    # n·μ·F = s·m·g with s = 2
+    assert 5 * can.friction * f == pytest.approx(2.0 * can.mass_kg * 9.80665)
+
+
+def test_floor_and_fragility_cap():
+    cup = load_object_spec("paper_cup")
+    f = physics_target_force(
+        mass_kg=cup.mass_kg,
+        friction=cup.friction,
+        num_contacts=5,
+        fragility_limit_N=cup.fragility_limit_N,
+    )
+    assert f == pytest.approx(1.0)  # the floor: the cup weighs 7 g
+    # a heavy fragile object: the cap (half the limit) wins over the weight
+    f = physics_target_force(mass_kg=2.0, friction=0.3, num_contacts=2, fragility_limit_N=3.0)
+    assert f == pytest.approx(1.5)
+    f = physics_target_force(mass_kg=2.0, friction=0.3, num_contacts=2, hand_force_limit_N=10.0)
+    assert f == pytest.approx(10.0)
+
+
+@pytest.mark.parametrize(
+    "kw, match",
+    [
+        (dict(mass_kg=-1.0, friction=0.5, num_contacts=2), "mass_kg"),
+        (dict(mass_kg=float("nan"), friction=0.5, num_contacts=2), "mass_kg"),
+        (dict(mass_kg=1.0, friction=0.0, num_contacts=2), "friction"),
+        (dict(mass_kg=1.0, friction=0.5, num_contacts=0), "num_contacts"),
+        (
+            dict(
+                mass_kg=1.0,
+                friction=0.5,
+                num_contacts=2,
+                config=TargetForceConfig(safety_factor=0.5),
+            ),
+            "safety_factor",
+        ),
+    ],
+)
+def test_bad_input_is_named(kw, match):
+    with pytest.raises(ValueError, match=match):
+        physics_target_force(**kw)
