@@ -34,6 +34,7 @@ from pydrake.geometry import (
     MakeRenderEngineVtk,
     Meshcat,
     RenderEngineVtkParams,
+    SceneGraph,
 )
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import (
@@ -221,6 +222,45 @@ def closed_hand_position(spec: HandSpec, lower: np.ndarray, upper: np.ndarray) -
     return np.where(fingerless, np.clip(0.0, lower, upper), np.where(sign > 0, upper, lower))
 
 
+def add_scenario_models(
+    *, plant: MultibodyPlant, scene_graph: SceneGraph, scenario: Scenario
+) -> None:
+    """Adds the scenario's models to ``plant`` (before Finalize) and excludes collisions among
+    the robot's own geometries (arm, wrist adapter and hand), as the station does."""
+    ProcessModelDirectives(scenario_directives(scenario), plant, make_parser(plant))
+    robot = [
+        plant.GetModelInstanceByName(n) for n in (scenario.arm.name, "adapter", scenario.hand.name)
+    ]
+    robot_bodies = [plant.get_body(b) for m in robot for b in plant.GetBodyIndices(m)]
+    scene_graph.collision_filter_manager().Apply(
+        CollisionFilterDeclaration().ExcludeWithin(plant.CollectRegisteredGeometries(robot_bodies))
+    )
+
+
+def set_scenario_defaults(*, plant: MultibodyPlant, scenario: Scenario) -> np.ndarray:
+    """Sets the finalized ``plant``'s default arm and hand positions from the scenario and puts
+    the ``place_at_grasp_center`` objects under the grasp centre; returns the hand's initial
+    actuator positions (rad, spec order, clamped to the joint limits)."""
+    arm_spec = load_arm_spec(scenario.arm.model)
+    hand_spec = load_hand_spec(scenario.hand.model)
+    arm = plant.GetModelInstanceByName(scenario.arm.name)
+    hand = plant.GetModelInstanceByName(scenario.hand.name)
+    lower, upper = hand_joint_limits(plant, hand, hand_spec)
+    if scenario.hand.initial_position:
+        hand_q0 = np.asarray(scenario.hand.initial_position, float)
+    elif scenario.hand.configuration_name(hand_spec) == "open":
+        hand_q0 = open_hand_position(hand_spec, lower, upper)
+    else:
+        hand_q0 = np.asarray(hand_spec.configurations[scenario.hand.configuration_name(hand_spec)])
+    hand_q0 = np.clip(hand_q0, lower, upper)
+    arm_q0 = scenario.arm.initial_position or arm_spec.configuration(
+        scenario.arm.initial_configuration
+    )
+    _set_default_positions(plant, arm, arm_spec, arm_q0, hand, hand_spec, hand_q0)
+    _place_objects_at_grasp_center(plant, scenario, hand, hand_spec)
+    return hand_q0
+
+
 def _add_cameras(builder: DiagramBuilder, scenario: Scenario, plant, scene_graph) -> None:
     for name, config in scenario.cameras.items():
         if not scene_graph.HasRenderer(config.renderer_name):
@@ -262,13 +302,12 @@ def make_station(scenario: Scenario, *, meshcat: Meshcat | None = None) -> Diagr
 
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(scenario.plant_config, builder)
-    parser = make_parser(plant)
-    ProcessModelDirectives(scenario_directives(scenario), plant, parser)
+    add_scenario_models(plant=plant, scene_graph=scene_graph, scenario=scenario)
     arm = plant.GetModelInstanceByName(scenario.arm.name)
     hand = plant.GetModelInstanceByName(scenario.hand.name)
     adapter = plant.GetModelInstanceByName("adapter")
 
-    # Pre-Finalize: implicit PD servos, gravity compensation, collision filters.
+    # Pre-Finalize: implicit PD servos, gravity compensation.
     _set_pd_gains(plant, arm, arm_spec.joints, arm_spec.kp, arm_spec.kd)
     _set_pd_gains(
         plant,
@@ -280,27 +319,10 @@ def make_station(scenario: Scenario, *, meshcat: Meshcat | None = None) -> Diagr
     if scenario.gravity_compensation:
         for instance in (arm, adapter, hand):
             plant.set_gravity_enabled(instance, False)
-    robot_bodies = [
-        plant.get_body(b) for m in (arm, adapter, hand) for b in plant.GetBodyIndices(m)
-    ]
-    scene_graph.collision_filter_manager().Apply(
-        CollisionFilterDeclaration().ExcludeWithin(plant.CollectRegisteredGeometries(robot_bodies))
-    )
     plant.Finalize()
 
     lower, upper = hand_joint_limits(plant, hand, hand_spec)
-    if scenario.hand.initial_position:
-        hand_q0 = np.asarray(scenario.hand.initial_position, float)
-    elif scenario.hand.configuration_name(hand_spec) == "open":
-        hand_q0 = open_hand_position(hand_spec, lower, upper)
-    else:
-        hand_q0 = np.asarray(hand_spec.configurations[scenario.hand.configuration_name(hand_spec)])
-    hand_q0 = np.clip(hand_q0, lower, upper)
-    arm_q0 = scenario.arm.initial_position or arm_spec.configuration(
-        scenario.arm.initial_configuration
-    )
-    _set_default_positions(plant, arm, arm_spec, arm_q0, hand, hand_spec, hand_q0)
-    _place_objects_at_grasp_center(plant, scenario, hand, hand_spec)
+    hand_q0 = set_scenario_defaults(plant=plant, scenario=scenario)
 
     lcm_buses = ApplyLcmBusConfig(scenario.lcm_buses, builder)
     a, h = scenario.arm.name, scenario.hand.name
