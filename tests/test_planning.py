@@ -5,7 +5,7 @@ grasp centre of the side_grasp configuration)."""
 import numpy as np
 import pytest
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
-from pydrake.math import RigidTransform, RollPitchYaw
+from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from omnidex_drake.planning import (
     SEGMENTS,
@@ -14,6 +14,7 @@ from omnidex_drake.planning import (
     PlanningError,
     PlanningPlant,
     plan_grasp_motion,
+    pre_grasp_pose,
     solve_arm_ik,
     spline_trajectory,
     trapezoid_trajectory,
@@ -318,3 +319,22 @@ def test_config_validation_names_the_field(plant, side_grasp):
             X_WH=plant.hand_pose(q_arm=side_grasp),
             config=PlanningConfig(num_advance_waypoints=1),
         )
+
+
+def test_pre_grasp_never_backs_off_downward():
+    # the palm normal tilted 30° upward: backing off opposite it would descend toward the table
+    up = np.radians(30.0)
+    R_WH = RotationMatrix(
+        np.column_stack(
+            [[np.cos(up), 0.0, np.sin(up)], [0.0, 1.0, 0.0], [-np.sin(up), 0.0, np.cos(up)]]
+        )
+    )
+    X_WH = RigidTransform(R_WH, [0.5, 0.0, 0.1])
+    X_pre = pre_grasp_pose(X_WH_grasp=X_WH, palm_normal_H=[1.0, 0.0, 0.0], distance=0.1)
+    assert X_pre.translation() == pytest.approx([0.4, 0.0, 0.1])  # levelled, full distance
+    # tilted downward: the back-off rises and is kept as it is
+    X_WH = RigidTransform(R_WH.transpose(), [0.5, 0.0, 0.1])
+    X_pre = pre_grasp_pose(X_WH_grasp=X_WH, palm_normal_H=[1.0, 0.0, 0.0], distance=0.1)
+    assert X_pre.translation() == pytest.approx(
+        [0.5 - 0.1 * np.cos(up), 0.0, 0.1 + 0.1 * np.sin(up)]
+    )

@@ -133,9 +133,17 @@ class GraspMotion:
 
 def pre_grasp_pose(*, X_WH_grasp: RigidTransform, palm_normal_H, distance: float) -> RigidTransform:
     """X_WH of the pre-grasp: the grasp pose moved ``distance`` (m) opposite the palm normal
-    (the palm faces the object, so this backs the hand away from it), orientation kept."""
+    (the palm faces the object, so this backs the hand away from it), orientation kept. A
+    back-off that would point downward is levelled (its downward part dropped): the hand never
+    approaches a grasp from below, where the table is."""
     n_W = X_WH_grasp.rotation().multiply(np.asarray(palm_normal_H, float))
-    return RigidTransform(X_WH_grasp.rotation(), X_WH_grasp.translation() - distance * n_W)
+    back = -n_W
+    if back[2] < 0.0:
+        back[2] = 0.0
+        if np.linalg.norm(back) < 1e-6:  # palm facing straight up: back off upward
+            back = np.array([0.0, 0.0, 1.0])
+        back /= np.linalg.norm(back)
+    return RigidTransform(X_WH_grasp.rotation(), X_WH_grasp.translation() + distance * back)
 
 
 def _line_poses(X_WA: RigidTransform, X_WB: RigidTransform, n: int) -> list[RigidTransform]:
