@@ -2,6 +2,8 @@
 
     omnidex diagram [--scenario FILE] [--hand NAME] [--arm NAME] --out DIR
     omnidex sim     [--scenario FILE] [--hand NAME] [--arm NAME] [--duration S] --out DIR
+    omnidex grasp   --grasp ROBOT_GRASP.json (--scenario FILE | --hand NAME --object NAME)
+                    [--object-pose X Y YAW_DEG] [--no-force] [--disturbance] --out DIR
     omnidex list
 
 Without ``--scenario`` the embedded default scenario is used (Gen3 7-DoF + Inspire over a soup
@@ -13,6 +15,7 @@ import sys
 from pathlib import Path
 from typing import Annotated
 
+import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
@@ -217,6 +220,79 @@ def retarget(
         f"{s['mean_fingertip_error_mm']:.1f} mm, {s['failures']} failed, "
         f"{s['limit_violations']} limit violations -> {out}"
     )
+
+
+@app.command()
+def grasp(
+    grasp_file: Annotated[
+        Path, typer.Option("--grasp", help="RobotGrasp JSON (omnidex retarget --out).")
+    ],
+    out: OutOpt,
+    scenario: ScenarioOpt = None,
+    hand: HandOpt = None,
+    object_name: Annotated[
+        str | None, typer.Option("--object", help="Catalogue object to grasp (see: omnidex list).")
+    ] = None,
+    object_pose: Annotated[
+        tuple[float, float, float] | None,
+        typer.Option(
+            help="Object on the table at x y (m, world) and yaw (deg); default: under the grasp "
+            "centre of the arm's side-grasp configuration."
+        ),
+    ] = None,
+    force: Annotated[
+        bool, typer.Option(help="Force-aware closing; --no-force: open loop to q_squeeze.")
+    ] = True,
+    disturbance: Annotated[
+        bool, typer.Option(help="After the hold, push the object along ±x, ±y, ±z.")
+    ] = False,
+    recording: Annotated[bool, typer.Option(help="Write the Meshcat recording.html.")] = True,
+) -> None:
+    """Execute a robot grasp in simulation: approach, close under force control, lift, hold."""
+    from pydrake.common.schema import Transform
+    from pydrake.math import RigidTransform, RollPitchYaw
+
+    from omnidex_drake.evaluation.grasp_episode import GraspRunConfig, run_grasp
+    from omnidex_drake.objects import available_objects
+    from omnidex_drake.retarget.robot_grasp import RobotGrasp
+    from omnidex_drake.station.scenario import ObjectConfig
+
+    robot_grasp = RobotGrasp.load(grasp_file)
+    s = _scenario(scenario, hand or (None if scenario else robot_grasp.hand), None)
+    if object_name is not None or scenario is None:
+        name = object_name or robot_grasp.object
+        if name not in available_objects():
+            raise ScenarioError(
+                f"--object: unknown object {name!r}; allowed values: {available_objects()}"
+            )
+        s.objects = [ObjectConfig(model=name, place_at_grasp_center=True)]
+        s.target_object = ""
+    if object_pose is not None:
+        x, y, yaw = object_pose
+        target = next(o for o in s.objects if o.instance_name == s.target_instance)
+        target.place_at_grasp_center = False
+        z = s.table.X_WT.GetDeterministicValue().translation()[2] if s.table.enabled else 0.0
+        target.X_WO = Transform(RigidTransform(RollPitchYaw(0.0, 0.0, np.radians(yaw)), [x, y, z]))
+    s.validate()
+    meshcat = None
+    if recording:
+        from pydrake.geometry import Meshcat
+
+        meshcat = Meshcat()
+    outcome = run_grasp(
+        scenario=s,
+        grasp=robot_grasp,
+        config=GraspRunConfig(force_feedback=force, disturbance=disturbance),
+        out_dir=out,
+        meshcat=meshcat,
+        progress=True,
+    )
+    for line in outcome.summary_lines():
+        console.print(line)
+    for key, name in outcome.files.items():
+        console.print(f"  {key}: {out / name}")
+    if not outcome.success:
+        raise typer.Exit(code=1)
 
 
 @app.command("list")

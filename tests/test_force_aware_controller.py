@@ -13,7 +13,7 @@ Q_SQ = np.array([1.0, 0.9, -1.2])
 LOWER, UPPER = np.array([0.0, 0.0, -1.5]), np.array([1.5, 1.5, 0.0])
 
 
-def make(force_feedback=True, close_time=1.0):
+def make(force_feedback=True, close_time=1.0, hold_at="measured"):
     c = ForceAwareHandController(
         q_initial=np.array([0.2, 0.2, -0.1]),
         q_pre=Q_PRE,
@@ -25,6 +25,7 @@ def make(force_feedback=True, close_time=1.0):
         close_time=close_time,
         update_period=0.01,
         force_feedback=force_feedback,
+        hold_at=hold_at,
     )
     sim = Simulator(c)
     ctx = sim.get_mutable_context()
@@ -158,3 +159,17 @@ def test_nan_force_is_an_error():
     set_inputs(c, ctx, phase=Phase.CLOSE, f=[np.nan, 0.0])
     with pytest.raises(ValueError, match="force_measured contains NaN"):
         sim.AdvanceTo(0.05)
+
+
+def test_hold_at_command_keeps_the_last_command():
+    c, sim, ctx = make(hold_at="command")
+    set_inputs(c, ctx, phase=Phase.CLOSE)
+    sim.AdvanceTo(0.3)
+    before = out(c, ctx)
+    set_inputs(c, ctx, q=[0.05, 0.1, -0.05], f=[2.5, 0.0])  # the finger lags its command
+    sim.AdvanceTo(0.31)
+    after = out(c, ctx)
+    assert after[:2] == pytest.approx(before[:2])  # holds the command, not the lagging joint
+    assert after[2] < before[2]  # the other finger keeps closing
+    with pytest.raises(ValueError, match="hold_at"):
+        make(hold_at="somewhere")

@@ -17,13 +17,32 @@ def plot_finger_forces(
     path: Path,
     limits: dict[str, float] | None = None,
     title: str = "Finger forces",
+    phases: dict[str, float] | None = None,
+    fragility_limit: float | None = None,
 ) -> Path:
-    """Plots ``forces`` (n_fingers × n_samples, N) against ``times``; dashed lines at ``limits``."""
+    """Plots ``forces`` (n_fingers × n_samples, N) against ``times``; dashed lines at ``limits``
+    (per finger), a red line at ``fragility_limit`` and the start of each of ``phases`` (name →
+    time) as a labelled vertical line."""
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for i, name in enumerate(finger_names):
         (line,) = ax.plot(times, forces[i], label=name)
         if limits and name in limits and np.isfinite(limits[name]):
             ax.axhline(limits[name], color=line.get_color(), linestyle="--", linewidth=0.8)
+    if fragility_limit is not None:
+        ax.axhline(fragility_limit, color="red", linewidth=1.2, label="fragility limit")
+    for phase, t in (phases or {}).items():
+        ax.axvline(t, color="gray", linewidth=0.6, alpha=0.6)
+        ax.text(
+            t,
+            1.0,
+            f" {phase.lower()}",
+            rotation=90,
+            va="top",
+            ha="left",
+            fontsize=7,
+            color="gray",
+            transform=ax.get_xaxis_transform(),
+        )
     ax.set_xlabel("time (s)")
     ax.set_ylabel("force (N)")
     ax.set_title(title)

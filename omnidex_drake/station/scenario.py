@@ -115,6 +115,11 @@ class HandConfig:
     initial_configuration: str = ""
     # Initial actuator positions (rad), one per actuator; overrides initial_configuration.
     initial_position: list[float] = dc.field(default_factory=list)
+    # Period of the simulated hand's on-board servo logic (position clamp, force ceiling), s;
+    # at least the plant's time step. 5 ms = 200 Hz: faster than the Inspire's host interface
+    # (FORCE_ACT read at ~98 Hz over Modbus RTU, reference models_and_hardware.md section 1.4,
+    # "Observed loop rates"), slower than the 1 kHz plant, whose cost it then does not double.
+    servo_period: float = 0.005
 
     def configuration_name(self, spec) -> str:
         """The configuration the hand starts in, resolving the empty default."""

@@ -21,6 +21,8 @@ port                            dir   contents
 ``<camera>.rgb_image``          out   ImageRgba8U
 ``<camera>.depth_image``        out   ImageDepth32F (m)
 ``contact_results``             out   sim-only ground truth
+``applied_spatial_force``       in    sim-only: external forces on bodies (disturbance tests;
+                                      may stay unconnected)
 ``body_poses``                  out   sim-only ground truth
 ``query_object``                out   sim-only ground truth
 ``<object>.pose``               out   sim-only: RigidTransform X_WO per object
@@ -374,7 +376,7 @@ def make_station(scenario: Scenario, *, meshcat: Meshcat | None = None) -> Diagr
             closing_sign=np.array([act.closing_sign for act in hand_spec.actuators]),
             actuator_finger=hand_spec.actuator_finger_indices(),
             num_fingers=len(hand_spec.fingers),
-            update_period=dt,
+            update_period=max(dt, scenario.hand.servo_period),
             initial_position=hand_q0,
         ),
     )
@@ -390,6 +392,7 @@ def make_station(scenario: Scenario, *, meshcat: Meshcat | None = None) -> Diagr
 
     # Sim-only ground truth.
     builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
+    builder.ExportInput(plant.get_applied_spatial_force_input_port(), "applied_spatial_force")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
     builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
     for o in scenario.objects:

@@ -3,12 +3,21 @@ finger where its measured force reaches its target (paper Sec. III-D, Eq. 3).
 
 In the CLOSE mode (see ``grasp_phase.hand_mode``) a closing progress s rises from 0 to 1 at
 ``1 / close_time`` per second and every actuator's reference is q_pre + s·(q_squeeze − q_pre).
-Per finger, the first update at which ``force_measured`` ≥ F_target locks the finger: the
-measured positions of its actuators (clamped to the q_pre–q_squeeze segment) become its held
-target, for the rest of the grasp. A finger that never reaches its target ends at q_squeeze.
-With ``force_feedback=False`` no finger ever locks: open-loop position control to q_squeeze,
-the paper's "without force" ablation (Table III). Every command lies, per actuator, between
-q_pre and q_squeeze and inside the joint limits; nothing is ever commanded past q_squeeze.
+Per finger, once ``force_measured`` has stayed ≥ F_target for ``lock_dwell`` (an impact spike
+does not count), the finger locks: its actuators' current positions, clamped to the
+q_pre–q_squeeze segment, become its held target for the rest of the grasp.
+
+"Current position" is, by ``hold_at``, the actuators' current command ("command", the default)
+or their measured position ("measured", the literal Eq. 3). The two agree on a stiff,
+non-backdrivable hand like the Inspire, whose lead screws keep the finger, and so its force,
+where it stopped. Under a PD servo the gap between command and measurement is what presses;
+holding the measurement lets the finger relax and the grip force fall off, so "command" is the
+faithful choice for the simulated hand too.
+
+A finger that never reaches its target ends at q_squeeze. With ``force_feedback=False`` no
+finger ever locks: open-loop position control to q_squeeze, the paper's "without force"
+ablation (Table III). Every command lies, per actuator, between q_pre and q_squeeze and inside
+the joint limits; nothing is ever commanded past q_squeeze.
 """
 
 import numpy as np
@@ -38,8 +47,10 @@ class ForceAwareHandController(LeafSystem):
     closing progress s ∈ [0, 1]. ``actuator_finger`` maps each actuator to its finger (-1: no
     finger, e.g. a wrist: it follows the reference, which is constant when q_pre = q_squeeze
     there). Updated every ``update_period`` s (the controller rate); outputs are state, so they
-    lag the inputs by one period as on a real controller. Discrete state: [s, mode, locked (nf),
-    held position (nu), last command (nu)].
+    lag the inputs by one period as on a real controller. A finger locks after its force stayed
+    at or above its target for ``lock_dwell`` seconds (debouncing impact spikes). Discrete
+    state: [s, mode, locked (nf), held position (nu), last command (nu), updates above the
+    target in a row (nf)].
     """
 
     def __init__(
@@ -55,8 +66,13 @@ class ForceAwareHandController(LeafSystem):
         close_time: float,
         update_period: float,
         force_feedback: bool = True,
+        hold_at: str = "command",
+        lock_dwell: float = 0.02,
     ):
         super().__init__()
+        if hold_at not in ("command", "measured"):
+            raise ValueError(f"hold_at must be 'command' or 'measured', got {hold_at!r}")
+        self._hold_measured = hold_at == "measured"
         arrays = [np.asarray(v, float) for v in (q_initial, q_pre, q_squeeze, lower, upper)]
         q_initial, q_pre, q_squeeze, lower, upper = arrays
         n = len(q_pre)
@@ -86,6 +102,10 @@ class ForceAwareHandController(LeafSystem):
         self._seg_hi = np.maximum(self._q_pre, self._q_sq)
         self._target, self._finger, self._nf, self._n = target_force, finger, nf, n
         self._rate = update_period / close_time
+        if not lock_dwell >= 0:
+            raise ValueError("ForceAwareHandController: lock_dwell must be >= 0")
+        # updates in a row with the force at or above F_target before a finger locks
+        self._dwell = max(1, int(np.ceil(lock_dwell / update_period - 1e-9)))
         self._feedback = bool(force_feedback)
         # the actuators of each finger
         self._members = [np.flatnonzero(finger == f) for f in range(nf)]
@@ -94,7 +114,13 @@ class ForceAwareHandController(LeafSystem):
         self._position_measured = self.DeclareVectorInputPort("position_measured", n)
         self._force_measured = self.DeclareVectorInputPort("force_measured", nf)
         x0 = np.concatenate(
-            [[0.0, float(HandMode.HOLD_INITIAL)], np.zeros(nf), self._q_initial, self._q_initial]
+            [
+                [0.0, float(HandMode.HOLD_INITIAL)],
+                np.zeros(nf),
+                self._q_initial,
+                self._q_initial,
+                np.zeros(nf),
+            ]
         )
         self._state = self.DeclareDiscreteState(x0)
         self.DeclarePeriodicDiscreteUpdateEvent(update_period, 0.0, self._update)
@@ -105,16 +131,20 @@ class ForceAwareHandController(LeafSystem):
     # -- state layout ---------------------------------------------------------------------
     def _split(self, x: np.ndarray):
         nf, n = self._nf, self._n
-        return x[0], int(round(x[1])), x[2 : 2 + nf] > 0.5, x[2 + nf : 2 + nf + n], x[2 + nf + n :]
+        locked = x[2 : 2 + nf] > 0.5
+        held, last = x[2 + nf : 2 + nf + n], x[2 + nf + n : 2 + nf + 2 * n]
+        return x[0], int(round(x[1])), locked, held, last, x[2 + nf + 2 * n :]
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
-        s, _, locked, held, last = self._split(context.get_discrete_state(self._state).value())
-        held, locked = held.copy(), locked.copy()
+        s, _, locked, held, last, above = self._split(
+            context.get_discrete_state(self._state).value()
+        )
+        held, locked, above = held.copy(), locked.copy(), above.copy()
         mode = hand_mode(Phase(int(round(self._phase.Eval(context)[0]))))
         if mode is HandMode.HOLD_INITIAL:
             cmd = self._q_initial
         elif mode in (HandMode.OPEN, HandMode.RELEASE):
-            s, locked[:] = 0.0, False
+            s, locked[:], above[:] = 0.0, False, 0.0
             cmd = self._q_pre
         elif mode is HandMode.FREEZE:
             cmd = last
@@ -123,10 +153,13 @@ class ForceAwareHandController(LeafSystem):
                 force = self._force_measured.Eval(context)
                 if not np.all(np.isfinite(force)):
                     raise ValueError(f"hand.force_measured contains NaN or infinity: {force}")
-                q_meas = self._position_measured.Eval(context)
-                for f in np.flatnonzero(~locked & (force >= self._target)):
+                current = self._position_measured.Eval(context) if self._hold_measured else last
+                # a finger locks once its force has stayed at or above its target for the dwell
+                # (an impact spike as it hits the object does not count)
+                above = np.where(force >= self._target, above + 1.0, 0.0)
+                for f in np.flatnonzero(~locked & (above >= self._dwell)):
                     m = self._members[f]
-                    held[m] = q_meas[m]  # paper Eq. 3: the current position becomes the target
+                    held[m] = current[m]  # paper Eq. 3: the current position becomes the target
                     locked[f] = True
             s = min(1.0, s + self._rate)
             cmd = self._q_pre + s * (self._q_sq - self._q_pre)
@@ -134,7 +167,7 @@ class ForceAwareHandController(LeafSystem):
             cmd = np.where(is_locked, held, cmd)
         # never past q_squeeze, never outside the limits (q_pre, q_squeeze are clamped)
         cmd = np.clip(cmd, self._seg_lo, self._seg_hi) if mode is HandMode.CLOSE else cmd
-        x = np.concatenate([[s, float(mode)], locked.astype(float), held, cmd])
+        x = np.concatenate([[s, float(mode)], locked.astype(float), held, cmd, above])
         discrete_state.set_value(int(self._state), x)
 
     def _calc_position(self, context: Context, output: BasicVector) -> None:

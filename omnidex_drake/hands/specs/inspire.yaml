@@ -27,10 +27,13 @@ X_MH:
   rotation: !Rpy {deg: [0.0, -90.0, 180.0]}
 X_EH:
   translation: [0.0, 0.0, 0.012]
-# Gains: the real actuators are non-backdrivable linear servos, so the implicit PD is stiff
-# (0.5 N.m/rad is ~7 N at the fingertip per 0.1 rad of error). The force ceiling of a finger
-# defaults to 10 N (the FTP grips with 30 N over five fingers [S1 1.1]; FORCE_SET reaches
-# 3000 g = 29 N [S1 2.6.12]).
+# Gains: the real actuators are non-backdrivable linear servos that push to FORCE_SET when a
+# finger is blocked, so the implicit PD is stiff: 2 N.m/rad is ~8 N at a 5 cm fingertip lever
+# per 0.2 rad (about 1 cm at the tip) of error, so a finger blocked at the grasp reaches its
+# force target before its squeeze set-point 1 cm further in. (0.5 N.m/rad reached only ~2 N
+# there; 5 and more made the open-loop demo closing knock the can out of the index's reach.)
+# The force ceiling of a finger defaults to 10 N (the FTP grips with 30 N over five fingers
+# [S1 1.1]; FORCE_SET reaches 3000 g = 29 N [S1 2.6.12]).
 # position_encoding: ANGLE_SET/ANGLE_ACT 0..1000, 1000 = open = the joint's lower limit,
 # 0 = closed = its upper limit [S1 2.6.11]; the linear map over the joint range is the
 # integrators' convention [S3, S4] (reference section 10.2).
@@ -39,8 +42,8 @@ actuators:
   - name: thumb_proximal_yaw
     joint: thumb_proximal_yaw_joint
     finger: thumb
-    kp: 0.5
-    kd: 0.005
+    kp: 2.0
+    kd: 0.02
     default_force_limit: 10.0
     position_encoding: {model_a: 0.0, model_b: 1.308, raw_a: 1000, raw_b: 0, raw_min: 0, raw_max: 1000}
     device_index: 5
@@ -48,8 +51,8 @@ actuators:
     joint: thumb_proximal_pitch_joint
     finger: thumb
     human_flexion: thumb_mcp
-    kp: 0.5
-    kd: 0.005
+    kp: 2.0
+    kd: 0.02
     default_force_limit: 10.0
     position_encoding: {model_a: 0.0, model_b: 0.6, raw_a: 1000, raw_b: 0, raw_min: 0, raw_max: 1000}
     device_index: 4
@@ -57,8 +60,8 @@ actuators:
     joint: index_proximal_joint
     finger: index
     human_flexion: index_mcp
-    kp: 0.5
-    kd: 0.005
+    kp: 2.0
+    kd: 0.02
     default_force_limit: 10.0
     position_encoding: {model_a: 0.0, model_b: 1.47, raw_a: 1000, raw_b: 0, raw_min: 0, raw_max: 1000}
     device_index: 3
@@ -66,8 +69,8 @@ actuators:
     joint: middle_proximal_joint
     finger: middle
     human_flexion: middle_mcp
-    kp: 0.5
-    kd: 0.005
+    kp: 2.0
+    kd: 0.02
     default_force_limit: 10.0
     position_encoding: {model_a: 0.0, model_b: 1.47, raw_a: 1000, raw_b: 0, raw_min: 0, raw_max: 1000}
     device_index: 2
@@ -75,8 +78,8 @@ actuators:
     joint: ring_proximal_joint
     finger: ring
     human_flexion: ring_mcp
-    kp: 0.5
-    kd: 0.005
+    kp: 2.0
+    kd: 0.02
     default_force_limit: 10.0
     position_encoding: {model_a: 0.0, model_b: 1.47, raw_a: 1000, raw_b: 0, raw_min: 0, raw_max: 1000}
     device_index: 1
@@ -84,8 +87,8 @@ actuators:
     joint: pinky_proximal_joint
     finger: pinky
     human_flexion: pinky_mcp
-    kp: 0.5
-    kd: 0.005
+    kp: 2.0
+    kd: 0.02
     default_force_limit: 10.0
     position_encoding: {model_a: 0.0, model_b: 1.47, raw_a: 1000, raw_b: 0, raw_min: 0, raw_max: 1000}
     device_index: 0

@@ -1,0 +1,223 @@
+"""The offline human-grasp source: human hand grasps of an object, from its geometry alone.
+
+It stands in for the image generator and hand reconstruction of the paper (Sec. III-C) when no
+model is reachable. A grasp is built the way a person reaches: the palm approaches the object
+along a direction (by default horizontally, toward the object's axis, with the thumb up: a
+side power grasp), the palm stops ``palm_gap`` short of the surface, and each finger of the
+project's skeleton (``human.skeleton``) curls — all its joints together — until it touches the
+surface. The thumb takes, of the oppositions and curls that put it on the surface, the one
+whose tip lands nearest the index tip's antipode across the object. Of the hand's rolls about
+the approach axis, the one with the most fingers touching and the fingertips nearest the
+surface is kept. The result is a ``HumanHand`` in the object frame O (21 keypoints, metres),
+with per-finger contact flags.
+
+Frames: O the object, M the human wrist frame (``human.keypoints``: +x toward the middle
+finger, +z out of the palm, right hand: thumb toward −y).
+"""
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.math import RigidTransform, RotationMatrix
+
+from omnidex_drake.human import FINGER_KEYPOINTS, FingerAngles, HumanHand, keypoints_from_angles
+from omnidex_drake.objects.geometry import ObjectGeometry
+
+LONG_FINGERS = ("index", "middle", "ring", "pinky")
+
+
+@dc.dataclass(kw_only=True)
+class ProposerConfig:
+    """How the offline source shapes a grasp."""
+
+    # Gap between the palm's skin and the object surface along the approach (m).
+    palm_gap: float = 0.005
+    # Half-thickness of the palm and of a finger around its keypoints (the keypoints are joint
+    # centres), m; anthropometric, adult hand.
+    palm_half_thickness: float = 0.012
+    finger_radius: float = 0.008
+    # Fully curled joint angles (rad) of a long finger (MCP, PIP, DIP) and of the thumb
+    # (CMC, MCP, IP); a finger's curl s ∈ [0, 1] scales them together.
+    finger_curl: tuple[float, float, float] = (1.4, 1.6, 1.2)
+    thumb_curl: tuple[float, float, float] = (0.7, 0.9, 1.0)
+    # Thumb opposition (abduction at the CMC, rad) and curl candidates (negative curl extends
+    # the thumb away from the palm).
+    thumb_abductions: tuple[float, ...] = tuple(np.round(np.linspace(-1.0, 1.2, 12), 3))
+    thumb_curls: tuple[float, ...] = tuple(np.round(np.linspace(-0.6, 1.6, 23), 3))
+    # A finger counts as touching when its skin is within this of the surface (m).
+    touch_tolerance: float = 0.003
+    # Roll of the hand about the approach axis (deg) tried around the thumb-up pose.
+    rolls_deg: tuple[float, ...] = (-60.0, -30.0, 0.0, 30.0, 60.0)
+    # Curl search resolution.
+    curl_steps: int = 40
+    # Clearance (m) of every finger's skin above the support plane z_O = 0 (catalogue objects
+    # rest on it: O sits at the footprint centre); a hand that would dip below is raised.
+    support_clearance: float = 0.015
+
+
+@dc.dataclass(kw_only=True)
+class HumanGraspProposal:
+    """A proposed human grasp and how it was made."""
+
+    hand: HumanHand  # in the object frame O
+    X_OM: RigidTransform  # the wrist frame
+    approach_O: np.ndarray  # unit vector from the hand into the object
+    contact_point_O: np.ndarray  # where the approach axis meets the surface
+    curl: dict[str, float]  # per finger, the curl s at contact (1.0 = no contact)
+    touching: dict[str, bool]
+
+
+def _sample_finger(points: np.ndarray, spacing: float = 0.005) -> np.ndarray:
+    out = [points[0]]
+    for a, b in zip(points[:-1], points[1:], strict=True):
+        n = max(1, int(np.ceil(np.linalg.norm(b - a) / spacing)))
+        out.extend(a + (b - a) * t for t in np.linspace(0, 1, n + 1)[1:])
+    return np.array(out)
+
+
+class HumanGraspProposer:
+    """Proposes human grasps of one object (module docstring)."""
+
+    def __init__(self, *, geometry: ObjectGeometry, config: ProposerConfig | None = None):
+        self.geometry = geometry
+        self.config = config or ProposerConfig()
+
+    def _hand(self, curl: dict[str, float], abduction: float) -> HumanHand:
+        c = self.config
+        angles = {
+            f: FingerAngles(flexion=tuple(curl[f] * v for v in c.finger_curl)) for f in LONG_FINGERS
+        }
+        angles["thumb"] = FingerAngles(
+            flexion=tuple(curl["thumb"] * v for v in c.thumb_curl), abduction=abduction
+        )
+        return keypoints_from_angles(angles)
+
+    def _finger_clearance(self, k_O: np.ndarray, finger: str, part: str | None) -> float:
+        """Smallest surface distance of the finger's skin (MCP to tip; thumb: IP to tip)."""
+        idx = list(FINGER_KEYPOINTS[finger])
+        if finger == "thumb":
+            # the thumb's distal phalanx: its base (thenar) may rest on the object, as in a
+            # human power grasp
+            idx = idx[2:]
+        samples = _sample_finger(k_O[idx])
+        d = self.geometry.signed_distances(samples, part=part)
+        return float(d.min() - self.config.finger_radius)
+
+    def propose(
+        self,
+        *,
+        approach_O=(1.0, 0.0, 0.0),
+        up_O=(0.0, 0.0, 1.0),
+        target_O=None,
+        part: str | None = None,
+    ) -> HumanGraspProposal:
+        """A power grasp with the palm approaching along ``approach_O`` (from the hand into
+        the object) toward ``target_O`` (default: the centre of the object's or the part's
+        bounding box), the thumb toward ``up_O`` (projected perpendicular to the approach)."""
+        d = np.asarray(approach_O, float)
+        if d.shape != (3,) or not np.all(np.isfinite(d)) or np.linalg.norm(d) < 1e-9:
+            raise ValueError(f"approach_O must be a nonzero 3-vector, got {approach_O}")
+        d = d / np.linalg.norm(d)
+        up = np.asarray(up_O, float)
+        up = up - (up @ d) * d
+        if np.linalg.norm(up) < 1e-6:
+            raise ValueError("up_O is parallel to the approach direction")
+        up /= np.linalg.norm(up)
+        if target_O is None:
+            lo, hi = self.geometry.bounding_box(part=part)
+            target = 0.5 * (lo + hi)
+        else:
+            target = np.asarray(target_O, float)
+        hit = self.geometry.ray_hit(target - 0.5 * d, d, part=part, max_length=1.0)
+        if hit is None:
+            raise ValueError(
+                f"the approach toward {target} along {d} misses the {part or 'object'}"
+            )
+        best = None
+        for roll in self.config.rolls_deg:
+            c, s_ = np.cos(np.radians(roll)), np.sin(np.radians(roll))
+            up_r = c * up + s_ * np.cross(d, up)  # up rolled about the approach axis
+            candidate, contact = None, hit
+            for _ in range(3):  # raise the hand off the support plane, re-closing each time
+                candidate = self._close(d=d, up=up_r, hit=contact, part=part)
+                if candidate is None:
+                    break
+                low = candidate[0][:, 2].min() - self.config.finger_radius
+                if low >= self.config.support_clearance - 1e-4:
+                    break
+                raised = self.geometry.ray_hit(
+                    contact + [0.0, 0.0, self.config.support_clearance - low] - 0.5 * d,
+                    d,
+                    part=part,
+                    max_length=1.0,
+                )
+                if raised is None:
+                    candidate = None
+                    break
+                contact = raised
+            if candidate is None:
+                continue
+            k = candidate[0]
+            # the fingertips' skin on the surface (gaps in cm), every finger touching first
+            gaps = self.geometry.signed_distances(k[[4, 8, 12, 16, 20]], part=part)
+            gaps = np.abs(gaps - self.config.finger_radius) * 100.0
+            score = 10.0 * sum(candidate[3].values()) - float(np.sum(gaps))
+            if best is None or score > best[0]:
+                best = (score, candidate)
+        if best is None:
+            raise ValueError(f"no grasp of the {part or self.geometry.name} along {d}")
+        k_O, X_OM, curl, touching = best[1]
+        return HumanGraspProposal(
+            hand=HumanHand(keypoints=k_O, handedness="right", frame="object"),
+            X_OM=X_OM,
+            approach_O=d,
+            contact_point_O=hit,
+            curl=curl,
+            touching=touching,
+        )
+
+    def _close(self, *, d: np.ndarray, up: np.ndarray, hit: np.ndarray, part: str | None):
+        """Places the palm (thumb toward ``up``) and closes the fingers onto the surface:
+        (keypoints in O, X_OM, curl, touching)."""
+        # wrist frame: z_M = approach (palm toward the object), thumb (−y_M) toward up
+        y_M = -up
+        x_M = np.cross(y_M, d)
+        R_OM = RotationMatrix(np.column_stack([x_M, y_M, d]))
+        flat = self._hand({f: 0.0 for f in ("thumb", *LONG_FINGERS)}, 0.0)
+        k_M = flat.X_FM.inverse().multiply(flat.keypoints.T).T
+        palm_M = k_M[[0, 5, 9, 13, 17]].mean(axis=0)
+        standoff = self.config.palm_gap + self.config.palm_half_thickness
+        X_OM = RigidTransform(R_OM, hit - standoff * d - R_OM.multiply(palm_M))
+
+        def in_O(h: HumanHand) -> np.ndarray:
+            return X_OM.multiply(h.X_FM.inverse()).multiply(h.keypoints.T).T
+
+        steps = np.linspace(0.0, 1.0, self.config.curl_steps + 1)
+        curl = {f: 1.0 for f in ("thumb", *LONG_FINGERS)}
+        touching = {f: False for f in curl}
+        for f in LONG_FINGERS:
+            for n, s in enumerate(steps):
+                trial = {**{g: 0.0 for g in curl}, f: s}
+                if self._finger_clearance(in_O(self._hand(trial, 0.0)), f, part) <= 0.0:
+                    if n == 0:  # the straight finger is already inside: the palm is misplaced
+                        return None
+                    curl[f], touching[f] = float(s), True
+                    break
+        best = None
+        # the thumb: of the (opposition, curl) pairs that put its distal phalanx on the surface,
+        # the one whose tip lands nearest the index tip's antipode across the approach axis
+        # (where a pinch of the object would put it)
+        index_tip = in_O(self._hand(curl, 0.0))[8]
+        across = np.cross(up, d)
+        antipode = index_tip - 2.0 * ((index_tip - hit) @ across) * across
+        for a in self.config.thumb_abductions:
+            for s in self.config.thumb_curls:
+                k = in_O(self._hand({**curl, "thumb": s}, a))
+                if abs(self._finger_clearance(k, "thumb", part)) <= self.config.touch_tolerance:
+                    miss = np.linalg.norm(k[4] - antipode)
+                    if best is None or miss < best[0]:
+                        best = (miss, a, float(s))
+        abduction = 0.0
+        if best is not None:
+            abduction, curl["thumb"], touching["thumb"] = best[1], best[2], True
+        return in_O(self._hand(curl, abduction)), X_OM, curl, touching

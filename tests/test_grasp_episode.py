@@ -1,0 +1,114 @@
+"""Grasp execution in simulation: bad input refused before motion, an infeasible plan gives no
+motion, and a short episode runs the sequence with every command inside its bounds."""
+
+import dataclasses as dc
+import json
+
+import numpy as np
+import pytest
+
+from omnidex_drake.evaluation.grasp_episode import (
+    GraspInputError,
+    GraspRunConfig,
+    run_grasp,
+    symmetric_grasp_poses,
+)
+from omnidex_drake.systems import SequencerConfig
+from tests.grasp_fixtures import demo_grasp, demo_scenario
+
+
+@pytest.fixture(scope="module")
+def inspire_can():
+    s = demo_scenario("inspire", "can")
+    return s, demo_grasp(s)
+
+
+def test_a_grasp_for_another_hand_is_refused(inspire_can):
+    s, g = inspire_can
+    with pytest.raises(GraspInputError, match="grasp is for the 'leap' hand"):
+        run_grasp(scenario=s, grasp=dc.replace(g, hand="leap"))
+
+
+def test_nan_in_a_grasp_is_refused(inspire_can):
+    s, g = inspire_can
+    bad = dc.replace(g, actuators_squeeze=[np.nan] + g.actuators_squeeze[1:])
+    with pytest.raises(GraspInputError, match="actuators_squeeze contains NaN"):
+        run_grasp(scenario=s, grasp=bad)
+    X = np.array(g.X_OH)
+    X[0, 0] = 2.0
+    with pytest.raises(GraspInputError, match="not a 4×4 rigid transform"):
+        run_grasp(scenario=s, grasp=dc.replace(g, X_OH=X.tolist()))
+
+
+def test_a_grasp_of_another_object_is_refused(inspire_can):
+    s, g = inspire_can
+    with pytest.raises(GraspInputError, match="grasp is of a 'mug'"):
+        run_grasp(scenario=s, grasp=dc.replace(g, object="mug"))
+
+
+def test_unknown_finger_in_target_forces_is_refused(inspire_can):
+    s, g = inspire_can
+    with pytest.raises(GraspInputError, match="unknown fingers"):
+        run_grasp(scenario=s, grasp=g, config=GraspRunConfig(target_force_N={"toe": 1.0}))
+
+
+def test_an_unreachable_grasp_fails_without_motion(inspire_can, tmp_path):
+    s, g = inspire_can
+    X = np.array(g.X_OH)
+    X[:3, 3] += [2.5, 0.0, 0.0]  # 2.5 m beyond the object: out of the arm's reach
+    outcome = run_grasp(scenario=s, grasp=dc.replace(g, X_OH=X.tolist()), out_dir=tmp_path)
+    assert not outcome.success
+    assert outcome.failure.startswith("ik_infeasible")
+    assert outcome.sim_time_s == 0.0 and outcome.final_phase == "FAILED_IK"
+    assert json.loads((tmp_path / "outcome.json").read_text())["success"] is False
+
+
+def test_symmetric_alternatives_put_the_natural_reach_first(inspire_can):
+    from pydrake.math import RigidTransform
+
+    X_WO = RigidTransform([0.6, 0.0, 0.0])
+    poses = symmetric_grasp_poses(
+        X_WO=X_WO, X_OH=RigidTransform(), symmetry="continuous", p_WR=[0, 0, 0], count=8
+    )
+    assert len(poses) == 8
+    z = [X.rotation().matrix()[:, 2] for X in poses]
+    # the first has the fingers (+z_H) pointing away from the base (+x here)
+    assert z[0] @ [1.0, 0.0, 0.0] == pytest.approx(max(v @ [1.0, 0.0, 0.0] for v in z))
+    assert (
+        len(
+            symmetric_grasp_poses(X_WO=X_WO, X_OH=RigidTransform(), symmetry="none", p_WR=[0, 0, 0])
+        )
+        == 1
+    )
+    assert (
+        len(
+            symmetric_grasp_poses(
+                X_WO=X_WO, X_OH=RigidTransform(), symmetry="n-fold:2", p_WR=[0, 0, 0]
+            )
+        )
+        == 2
+    )
+
+
+@pytest.mark.parametrize("force_feedback", [True, False])
+def test_an_episode_runs_the_sequence_within_bounds(inspire_can, tmp_path, force_feedback):
+    s, g = inspire_can
+    config = GraspRunConfig(
+        force_feedback=force_feedback,
+        close_time=0.6,
+        sequencer=SequencerConfig(hold_time=0.3, close_timeout=2.0),
+    )
+    outcome = run_grasp(scenario=s, grasp=g, config=config, out_dir=tmp_path)
+    phases = list(outcome.phase_times_s)
+    assert phases[:4] == ["MOVE_TO_PREGRASP", "OPEN", "ADVANCE", "CLOSE"]
+    times = list(outcome.phase_times_s.values())
+    assert times == sorted(times)
+    assert outcome.final_phase in ("DONE", "FAILED_DROPPED", "FAILED_NO_CONTACT")
+    assert max(outcome.max_finger_force_N.values()) > 0.5  # the fingers touched the can
+    if not force_feedback:
+        assert outcome.locked_fingers == []
+    for name in ("outcome.json", "forces.png", "joints.png"):
+        assert (tmp_path / name).is_file()
+    saved = json.loads((tmp_path / "outcome.json").read_text())
+    assert saved["force_feedback"] is force_feedback
+    assert saved["real_time_factor"] > 0
