@@ -1,6 +1,6 @@
 """The ``omnidex`` command line.
 
-    omnidex diagram [--scenario FILE] [--hand NAME] [--arm NAME] --out DIR
+    omnidex diagram [--scenario FILE] [--hand NAME] [--arm NAME] --out DIR   (station, execution)
     omnidex sim     [--scenario FILE] [--hand NAME] [--arm NAME] [--duration S] --out DIR
     omnidex grasp   --grasp ROBOT_GRASP.json (--scenario FILE | --hand NAME --object NAME)
                     [--object-pose X Y YAW_DEG] [--no-force] [--disturbance] --out DIR
@@ -61,7 +61,14 @@ def _scenario(scenario: Path | None, hand: str | None, arm: str | None) -> Scena
 def diagram(
     out: OutOpt, scenario: ScenarioOpt = None, hand: HandOpt = None, arm: ArmOpt = None
 ) -> None:
-    """Write the station diagram picture (station.dot, and station.svg with Graphviz)."""
+    """Write the station and grasp-execution diagram pictures (.dot, and .svg with Graphviz)."""
+    from omnidex_drake.evaluation.grasp_episode import (
+        GraspRunConfig,
+        build_execution_diagram,
+        target_forces,
+    )
+    from omnidex_drake.evaluation.station_grasp import station_grasp
+    from omnidex_drake.planning import PlanningPlant
     from omnidex_drake.station import make_station
     from omnidex_drake.station.diagram_picture import write_diagram_picture
 
@@ -69,6 +76,19 @@ def diagram(
     station = make_station(s)
     for path in write_diagram_picture(station, out_dir=out, stem="station"):
         console.print(f"wrote {path}")
+    if s.objects:  # the execution diagram: station + sequencer + force-aware hand controller
+        g = station_grasp(s)
+        config = GraspRunConfig()
+        execution = build_execution_diagram(
+            scenario=s,
+            grasp=g,
+            segments=None,
+            q_arm_initial=PlanningPlant(scenario=s).default_arm_q,
+            forces=target_forces(grasp=g, config=config),
+            config=config,
+        )
+        for path in write_diagram_picture(execution.diagram, out_dir=out, stem="grasp_execution"):
+            console.print(f"wrote {path}")
 
 
 @app.command()

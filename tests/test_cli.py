@@ -55,6 +55,8 @@ def test_diagram_from_a_scenario_file(tmp_path):
     assert result.returncode == 0, result.stderr
     dot = (tmp_path / "station.dot").read_text()
     assert "hand.force_limit" in dot and "mug.pose" in dot
+    execution = (tmp_path / "grasp_execution.dot").read_text()
+    assert "sequencer" in execution and "hand_controller" in execution
 
 
 def test_list_names_the_catalogue():

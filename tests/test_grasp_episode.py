@@ -13,14 +13,14 @@ from omnidex_drake.evaluation.grasp_episode import (
     run_grasp,
     symmetric_grasp_poses,
 )
+from omnidex_drake.evaluation.station_grasp import demo_scenario, station_grasp
 from omnidex_drake.systems import SequencerConfig
-from tests.grasp_fixtures import demo_grasp, demo_scenario
 
 
 @pytest.fixture(scope="module")
 def inspire_can():
     s = demo_scenario("inspire", "can")
-    return s, demo_grasp(s)
+    return s, station_grasp(s)
 
 
 def test_a_grasp_for_another_hand_is_refused(inspire_can):

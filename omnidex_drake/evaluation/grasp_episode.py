@@ -37,8 +37,8 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
-from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput, VectorLogSink
 from rich.progress import Progress
 
 from omnidex_drake.evaluation.outcome import SLIP_LIMIT_M, DisturbanceResult, GraspOutcome
@@ -372,16 +372,38 @@ def _target_model(scenario: Scenario) -> str:
     raise GraspInputError(f"target object {scenario.target_instance!r} is not in the scenario")
 
 
-def _simulate(
-    *, scenario, grasp, motion, forces, config, base, out_dir, meshcat, progress, monitor
-):
+@dc.dataclass
+class ExecutionDiagram:
+    """The execution diagram and the systems in it that a run reads."""
+
+    diagram: Diagram
+    station: Diagram
+    controller: ForceAwareHandController
+    sequencer: GraspSequencer
+    force_log: VectorLogSink
+    q_log: VectorLogSink
+    cmd_log: VectorLogSink
+
+
+def build_execution_diagram(
+    *,
+    scenario: Scenario,
+    grasp: RobotGrasp,
+    segments: dict | None,
+    q_arm_initial: np.ndarray,
+    forces: dict[str, float],
+    config: GraspRunConfig,
+    meshcat: Meshcat | None = None,
+) -> ExecutionDiagram:
+    """Station + sequencer + force-aware hand controller + loggers (module docstring's
+    picture). ``segments`` are the arm trajectories ("approach", "advance", "lift"); None
+    builds the same diagram with no plan (the sequencer starts in FAILED_IK)."""
     spec = load_hand_spec(scenario.hand.model)
     a, h = scenario.arm.name, scenario.hand.name
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", make_station(scenario, meshcat=meshcat))
     plant = station_plant(station)
     hand = plant.GetModelInstanceByName(h)
-    obj = plant.GetModelInstanceByName(scenario.target_instance)
     lower, upper = hand_joint_limits(plant, hand, spec)
     fingers = spec.finger_names
     finger_index = {f: i for i, f in enumerate(fingers)}
@@ -407,8 +429,8 @@ def _simulate(
     sequencer = builder.AddNamedSystem(
         "sequencer",
         GraspSequencer(
-            q_arm_initial=motion.approach.waypoints[0],
-            segments={seg.name: seg.trajectory for seg in motion.segments},
+            q_arm_initial=q_arm_initial,
+            segments=segments,
             num_fingers=len(fingers),
             update_period=config.control_period,
             config=config.sequencer,
@@ -424,9 +446,9 @@ def _simulate(
         station.GetOutputPort(f"{a}.position_measured"),
         sequencer.GetInputPort("arm_position_measured"),
     )
-    for port in ("force_measured",):
-        builder.Connect(station.GetOutputPort(f"{h}.{port}"), sequencer.GetInputPort(port))
-        builder.Connect(station.GetOutputPort(f"{h}.{port}"), controller.GetInputPort(port))
+    force = station.GetOutputPort(f"{h}.force_measured")
+    builder.Connect(force, sequencer.GetInputPort("force_measured"))
+    builder.Connect(force, controller.GetInputPort("force_measured"))
     builder.Connect(
         station.GetOutputPort(f"{h}.position_measured"),
         controller.GetInputPort("position_measured"),
@@ -434,11 +456,43 @@ def _simulate(
     builder.Connect(controller.GetOutputPort("locked"), sequencer.GetInputPort("locked"))
     builder.Connect(controller.GetOutputPort("progress"), sequencer.GetInputPort("progress"))
     period = 0.01
-    force_log = LogVectorOutput(station.GetOutputPort(f"{h}.force_measured"), builder, period)
+    force_log = LogVectorOutput(force, builder, period)
     q_log = LogVectorOutput(station.GetOutputPort(f"{h}.position_measured"), builder, period)
     cmd_log = LogVectorOutput(controller.GetOutputPort("position"), builder, period)
     diagram = builder.Build()
     diagram.set_name("grasp_execution")
+    return ExecutionDiagram(
+        diagram=diagram,
+        station=station,
+        controller=controller,
+        sequencer=sequencer,
+        force_log=force_log,
+        q_log=q_log,
+        cmd_log=cmd_log,
+    )
+
+
+def _simulate(
+    *, scenario, grasp, motion, forces, config, base, out_dir, meshcat, progress, monitor
+):
+    spec = load_hand_spec(scenario.hand.model)
+    h = scenario.hand.name
+    parts = build_execution_diagram(
+        scenario=scenario,
+        grasp=grasp,
+        segments={seg.name: seg.trajectory for seg in motion.segments},
+        q_arm_initial=motion.approach.waypoints[0],
+        forces=forces,
+        config=config,
+        meshcat=meshcat,
+    )
+    diagram, station = parts.diagram, parts.station
+    controller, sequencer = parts.controller, parts.sequencer
+    force_log, q_log, cmd_log = parts.force_log, parts.q_log, parts.cmd_log
+    plant = station_plant(station)
+    hand = plant.GetModelInstanceByName(h)
+    obj = plant.GetModelInstanceByName(scenario.target_instance)
+    fingers = spec.finger_names
 
     simulator = Simulator(diagram)
     ApplySimulatorConfig(scenario.simulator_config, simulator)

@@ -1,6 +1,11 @@
-"""A robot grasp straight from the station's demo configuration, for execution tests: the hand
-base where the arm's side-grasp configuration puts it around an object placed at the grasp
-centre, q_pre = the scenario's initial hand posture, q_squeeze = the closed hand."""
+"""``station_grasp``: the grasp the station's own configuration makes, as a ``RobotGrasp``.
+
+The hand base H where the scenario's initial arm configuration (by default ``side_grasp``)
+puts it, around the target object as the scenario places it (``place_at_grasp_center``:
+upright under the hand's grasp centre); q_pre = the scenario's initial hand posture; q_squeeze
+= the closed hand (a wrist stays). A fixed, robot-native baseline grasp with no retargeting
+behind it: for execution tests, benchmarks and the execution diagram's picture.
+"""
 
 import numpy as np
 
@@ -13,15 +18,20 @@ from omnidex_drake.station.scenario import HandConfig, ObjectConfig
 
 
 def demo_scenario(hand: str = "inspire", obj: str = "can") -> Scenario:
+    """The default scenario with ``hand`` and ``obj`` placed at the grasp centre."""
     return Scenario(
         hand=HandConfig(model=hand), objects=[ObjectConfig(model=obj, place_at_grasp_center=True)]
     )
 
 
-def demo_grasp(scenario: Scenario) -> RobotGrasp:
+def station_grasp(scenario: Scenario) -> RobotGrasp:
+    """The grasp of the scenario's target object in its initial configuration (module
+    docstring)."""
     pp = PlanningPlant(scenario=scenario)
     spec = load_hand_spec(scenario.hand.model)
-    obj = scenario.objects[0]
+    if not scenario.objects:
+        raise ValueError("the scenario has no object to grasp")
+    obj = next(o for o in scenario.objects if o.instance_name == scenario.target_instance)
     ctx = pp.plant.CreateDefaultContext()
     X_WH = pp.plant.EvalBodyPoseInWorld(ctx, pp.hand_frame.body())
     body = pp.plant.GetBodyByName(

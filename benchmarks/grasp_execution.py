@@ -1,0 +1,64 @@
+"""Benchmark: simulated grasp executions (approach → close → lift → hold), with and without
+force feedback.
+
+(a) wall time and real-time factor of one full episode, Gen3 7-DoF + Inspire on the bottle
+    (the station's side-grasp configuration as the grasp), at the default 1 ms plant step and
+    at 2 ms;
+(b) success, lift, max finger force and damage with and without force feedback over the object
+    set, each object placed at the side-grasp configuration's grasp centre and grasped from it
+    (``tests/grasp_fixtures.demo_grasp``: a fixed, robot-native grasp, not a retargeted one).
+Prints a table per part. Usage:
+    .venv/bin/python benchmarks/grasp_execution.py [--hand inspire] [--objects can,bottle]
+"""
+
+import argparse
+import platform
+
+from omnidex_drake.evaluation.grasp_episode import GraspRunConfig, run_grasp
+from omnidex_drake.evaluation.station_grasp import demo_scenario, station_grasp
+from omnidex_drake.objects import available_objects
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--hand", default="inspire")
+    parser.add_argument("--objects", default=",".join(available_objects()))
+    parser.add_argument("--skip-timing", action="store_true")
+    args = parser.parse_args()
+    print(
+        f"machine: {platform.machine()}, {platform.processor() or 'cpu'}, python "
+        f"{platform.python_version()}"
+    )
+    if not args.skip_timing:
+        print(f"(a) one episode, gen3_7dof + {args.hand} on the bottle")
+        print(f"{'time step':>10} {'sim s':>7} {'wall s':>7} {'RTF':>6} {'result':>10}")
+        for dt in (0.001, 0.002):
+            s = demo_scenario(args.hand, "bottle")
+            s.plant_config.time_step = dt
+            o = run_grasp(scenario=s, grasp=station_grasp(s))
+            print(
+                f"{dt * 1000:>8.0f}ms {o.sim_time_s:>7.2f} {o.wall_time_s:>7.1f} "
+                f"{o.real_time_factor:>6.2f} {'success' if o.success else o.failure:>10}",
+                flush=True,
+            )
+    print("(b) the object set, with and without force feedback")
+    print(
+        f"{'object':>12} {'force':>6} {'success':>8} {'lift cm':>8} {'max F N':>8} "
+        f"{'limit N':>8} {'damage':>7} {'failure':>20}"
+    )
+    for name in args.objects.split(","):
+        s = demo_scenario(args.hand, name)
+        g = station_grasp(s)
+        for feedback in (True, False):
+            o = run_grasp(scenario=s, grasp=g, config=GraspRunConfig(force_feedback=feedback))
+            limit = "-" if o.fragility_limit_N is None else f"{o.fragility_limit_N:g}"
+            print(
+                f"{name:>12} {'on' if feedback else 'off':>6} {str(o.success):>8} "
+                f"{100 * o.lift_height_m:>8.1f} {max(o.max_finger_force_N.values()):>8.1f} "
+                f"{limit:>8} {str(o.damage):>7} {o.failure[:20]:>20}",
+                flush=True,
+            )
+
+
+if __name__ == "__main__":
+    main()
