@@ -112,3 +112,27 @@ def test_an_episode_runs_the_sequence_within_bounds(inspire_can, tmp_path, force
     saved = json.loads((tmp_path / "outcome.json").read_text())
     assert saved["force_feedback"] is force_feedback
     assert saved["real_time_factor"] > 0
+
+
+@pytest.mark.slow
+def test_force_feedback_spares_a_fragile_object_that_open_loop_crushes():
+    """Paper Table III's "without force" ablation on the paper cup (3 N): the force-aware
+    closing stays under the limit; open-loop position control to q_squeeze exceeds it."""
+    s = demo_scenario("inspire", "paper_cup")
+    g = station_grasp(s)
+    aware = run_grasp(scenario=s, grasp=g, config=GraspRunConfig(force_feedback=True))
+    blind = run_grasp(scenario=s, grasp=g, config=GraspRunConfig(force_feedback=False))
+    assert aware.fragility_limit_N == pytest.approx(3.0)
+    assert max(aware.max_finger_force_N.values()) < 3.0 and not aware.damage
+    assert blind.damage or blind.failure == "failed_dropped"
+    assert max(blind.max_finger_force_N.values()) > 3.0
+
+
+@pytest.mark.slow
+def test_the_station_grasp_lifts_and_holds_the_bottle():
+    s = demo_scenario("inspire", "bottle")
+    outcome = run_grasp(scenario=s, grasp=station_grasp(s))
+    assert outcome.success, outcome.failure
+    assert outcome.lift_height_m >= 0.08
+    assert outcome.phase_times_s["DONE"] - outcome.phase_times_s["HOLD"] >= 2.0 - 1e-6
+    assert outcome.slip_m < 0.02
