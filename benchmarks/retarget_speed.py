@@ -4,9 +4,12 @@
     (closing and opening with 2 mm keypoint noise, seeded), wrist fixed;
 (b) single grasps with collision constraints: for each of several catalogue objects, the
     fingertip targets of a half-closed side grasp moved onto the object's surface (+2 mm),
-    solved from a start 2 cm back (InverseKinematics, SNOPT).
-Prints median / p95 solve time, mean fingertip error and, for (b), the worst penetration.
-Usage: .venv/bin/python benchmarks/retarget_speed.py [--frames 300]
+    solved from a start 2 cm back (GraspRetargeter: the trust-region SQP by default, or
+    --solver SNOPT|IPOPT for the InverseKinematics program alone).
+Prints median / p95 solve time, mean fingertip error and, for (b), the worst penetration
+(measured), the solved count, the median SQP iterations and how many grasps a fallback solved.
+Usage: .venv/bin/python benchmarks/retarget_speed.py [--frames 300] [--only-grasps]
+       [--solver SQP|SNOPT|IPOPT]
 """
 
 import argparse
@@ -17,7 +20,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 
 from omnidex_drake.hands import available_hands
 from omnidex_drake.human import FingerAngles, keypoints_from_angles
-from omnidex_drake.retarget import GraspRetargeter
+from omnidex_drake.retarget import GraspRetargeter, RetargetConfig
 from omnidex_drake.retarget.trajectory import TrajectoryRetargeter
 
 OBJECTS = ("can", "bottle", "cracker_box", "mug")
@@ -63,10 +66,18 @@ def side_grasp_targets(rt: GraspRetargeter, height: float):
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--frames", type=int, default=300)
+    parser.add_argument("--only-grasps", action="store_true", help="skip part (a)")
+    parser.add_argument("--solver", default="SQP", help="(b): SQP, SNOPT or IPOPT")
     args = parser.parse_args()
     print(f"machine: {platform.machine()}, python {platform.python_version()}")
-    seq = human_sequence(args.frames)
-    print(f"(a) trajectory, {args.frames} frames")
+    if not args.only_grasps:
+        trajectories(args.frames)
+    grasps(args.solver)
+
+
+def trajectories(frames: int) -> None:
+    seq = human_sequence(frames)
+    print(f"(a) trajectory, {frames} frames")
     print(f"{'hand':>8} {'median ms':>10} {'p95 ms':>8} {'mean tip error mm':>18}")
     for hand in available_hands():
         res = TrajectoryRetargeter(hand=hand).retarget(seq)
@@ -75,15 +86,24 @@ def main() -> None:
         print(
             f"{hand:>8} {np.median(t):>10.2f} {np.percentile(t, 95):>8.2f} {e:>18.1f}", flush=True
         )
-    print(f"(b) single grasps with collision constraints, objects {', '.join(OBJECTS)}")
+
+
+def grasps(solver: str) -> None:
+    # SNOPT / IPOPT alone: the InverseKinematics program as before the SQP (IPOPT fallback)
+    fallback = "SNOPT" if solver == "SQP" else ("IPOPT" if solver == "SNOPT" else "")
+    config = RetargetConfig(solver=solver, fallback_solver=fallback)
+    print(
+        f"(b) single grasps with collision constraints, objects {', '.join(OBJECTS)}; "
+        f"solver {solver}, fallback {fallback or 'none'}"
+    )
     print(
         f"{'hand':>8} {'median ms':>10} {'p95 ms':>8} {'mean tip error mm':>18} "
-        f"{'worst penetration mm':>21} {'solved':>7}"
+        f"{'worst penetration mm':>21} {'solved':>7} {'iterations':>11} {'fallback':>9}"
     )
     for hand in available_hands():
-        times, errors, worst, solved = [], [], 0.0, 0
+        times, errors, worst, solved, iterations, fell_back = [], [], 0.0, 0, [], 0
         for name in OBJECTS:
-            rt = GraspRetargeter(hand=hand, object_name=name, table=False)
+            rt = GraspRetargeter(hand=hand, object_name=name, table=False, config=config)
             for height in (0.04, 0.07):
                 targets, X0, q0 = side_grasp_targets(rt, height)
                 r = rt.solve(targets=targets, X_OH_init=X0, q_init=q0)
@@ -91,9 +111,12 @@ def main() -> None:
                 errors.append(np.mean(list(r.fingertip_error_m.values())) * 1000)
                 worst = min(worst, r.min_distance_m * 1000)
                 solved += r.success
+                iterations.append(r.iterations)
+                fell_back += r.solver != solver
         print(
             f"{hand:>8} {np.median(times):>10.1f} {np.percentile(times, 95):>8.1f} "
-            f"{np.mean(errors):>18.1f} {-worst:>21.2f} {solved:>4}/{len(times)}",
+            f"{np.mean(errors):>18.1f} {-worst:>21.2f} {solved:>4}/{len(times)} "
+            f"{np.median(iterations):>11.0f} {fell_back:>9}",
             flush=True,
         )
 

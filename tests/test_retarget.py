@@ -1,5 +1,7 @@
 """Retargeting (issue 3, first part): copy-init and the InverseKinematics fit, per hand."""
 
+import json
+
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
@@ -124,6 +126,35 @@ def test_fingertips_on_the_can_surface_do_not_penetrate(can_retargeter):
     _check_limits_and_couplers(rt, result)
 
 
+def test_the_inverse_kinematics_program_solves_the_same_problems():
+    """The NLP path (SNOPT on Drake's InverseKinematics), first solver or fallback: a grasp,
+    then a held wrist that may back off, with per-link distance bounds."""
+    config = RetargetConfig(solver="SNOPT", fallback_solver="")
+    rt = GraspRetargeter(hand="inspire", object_name="can", table=False, config=config)
+    targets, X0, q_open = _around_the_can(rt, 0.0329 + 0.002)
+    result = rt.solve(targets=targets, X_OH_init=X0, q_init=q_open)
+    assert result.success and result.solver == "SNOPT", result.status
+    assert result.min_distance_m >= -0.5e-3
+    _check_limits_and_couplers(rt, result)
+    out = {f: (p + 0.02 * np.array([-1.0, 0.0, 0.0]), w) for f, (p, w) in targets.items()}
+    tips = {rt.plant.GetFrameByName(f.tip_frame).body().name(): 0.005 for f in rt.spec.fingers}
+    held = rt.solve(
+        targets=out,
+        X_OH_init=result.X_OH,
+        q_init=result.q_actuated,
+        fix_wrist=True,
+        wrist_backoff=0.02,
+        link_min_distance=tips,
+    )
+    assert held.success, held.status
+    offset = held.X_OH.translation() - result.X_OH.translation()
+    back = -(result.X_OH.rotation().matrix() @ np.asarray(rt.spec.palm_normal_H))
+    assert -1e-6 <= offset @ back <= 0.02 + 1e-6
+    np.testing.assert_allclose(offset, (offset @ back) * back, atol=1e-5)
+    assert _link_distances(rt, held.X_OH, held.q_actuated)["index_intermediate"] >= 0.0045
+    _check_limits_and_couplers(rt, held)
+
+
 def test_targets_inside_the_object_are_reported_not_met(can_retargeter):
     rt = can_retargeter
     targets, X0, q_open = _around_the_can(rt, 0.02)  # 13 mm inside the can
@@ -190,39 +221,131 @@ def _tip_distances(rt, X_OH, q):
     return np.array([rt.surface_point(p)[0] for p in tips])
 
 
-def test_pre_grasp_and_squeeze_poses_around_a_grasp(can_retargeter, tmp_path):
-    from omnidex_drake.retarget import RobotGrasp, grasp_poses
+def _link_distances(rt, X_OH, q):
+    """Hand link name → its smallest signed distance to the object at (X_OH, q)."""
+    rt.set_state(X_OH, np.asarray(q))
+    inspector, out = rt._scene_graph.model_inspector(), {}
+    for pair in rt._query().ComputeSignedDistancePairwiseClosestPoints(0.2):
+        for g in (pair.id_A, pair.id_B):
+            if g.get_value() in rt._hand_geometries:
+                link = rt.plant.GetBodyFromFrameId(inspector.GetFrameId(g)).name()
+                out[link] = min(out.get(link, np.inf), pair.distance)
+    return out
+
+
+@pytest.fixture(scope="module")
+def can_grasp_poses(can_retargeter):
+    """A half-closed grasp around the can and its pre-grasp and squeeze poses."""
+    from omnidex_drake.retarget import grasp_poses
 
     rt = can_retargeter
     targets, X0, q_open = _around_the_can(rt, 0.0349, closure=0.65)
     grasp = rt.solve(targets=targets, X_OH_init=X0, q_init=q_open)
     assert grasp.success
-    G = grasp_poses(rt, grasp, object_name="can")
+    return rt, grasp_poses(rt, grasp, object_name="can")
+
+
+def test_pre_grasp_opens_every_fingertip_4_5_cm_from_the_surface(can_grasp_poses):
+    rt, G = can_grasp_poses
+    X, X_pre = G.X_OH_transform, G.X_OH_pre_transform
+    d_grasp = _tip_distances(rt, X, G.actuators_grasp)
+    d_pre = _tip_distances(rt, X_pre, G.actuators_pre)
+    pre = G.diagnostics["pre"]
+    assert pre.success and pre.min_distance_mm >= -0.5
+    # the issue's criterion, on every hand (the wrist backs off where the joints cannot)
+    assert np.all(d_pre >= 0.045), dict(zip(rt.spec.finger_names, d_pre, strict=True))
+    assert np.all(d_pre >= d_grasp - 1e-3)
+    np.testing.assert_allclose(
+        [pre.fingertip_surface_distance_mm[n] for n in rt.spec.finger_names], d_pre * 1000
+    )
+    # a backed-off pre-grasp wrist differs from X_OH by a translation along -palm normal only
+    offset = X_pre.translation() - X.translation()
+    back = -(X.rotation().matrix() @ np.asarray(rt.spec.palm_normal_H))
+    assert (G.X_OH_pre is None) == (pre.wrist_backoff_mm == 0)
+    assert np.linalg.norm(offset) <= 0.06 + 1e-9
+    np.testing.assert_allclose(offset, (offset @ back) * back, atol=1e-6)
+    assert offset @ back >= -1e-9 and pre.wrist_backoff_mm / 1000 == pytest.approx(offset @ back)
+    np.testing.assert_allclose(X_pre.rotation().matrix(), X.rotation().matrix(), atol=1e-9)
+    _check_limits_and_couplers(rt, joint_names=G.joint_names, q=G.q_pre)
+
+
+def test_squeeze_presses_the_fingertips_in_by_up_to_the_inward_shift(can_grasp_poses):
+    from omnidex_drake.retarget.robot_grasp import _finger_links
+
+    rt, G = can_grasp_poses
     X = G.X_OH_transform
     d_grasp = _tip_distances(rt, X, G.actuators_grasp)
-    d_pre = _tip_distances(rt, X, G.actuators_pre)
     d_squeeze = _tip_distances(rt, X, G.actuators_squeeze)
-    # the wrist is held: every pose shares X_OH; the pre-grasp opens away from the surface
-    # without touching it, the squeeze presses in no deeper than its inward shift allows
-    assert G.diagnostics["pre"].success and G.diagnostics["squeeze"].success
-    # (every fingertip opens away from the surface, as far as its joint limits let it; the
-    # issue's 4.5 cm is not reached by every finger yet, see the issue note)
-    assert d_pre.mean() > d_grasp.mean() + 0.01
-    assert np.all(d_pre >= d_grasp - 1e-3)
-    assert G.diagnostics["pre"].min_distance_mm >= -0.5
-    assert d_squeeze.mean() < d_grasp.mean()
-    assert G.diagnostics["squeeze"].min_distance_mm >= -10.5
+    squeeze = G.diagnostics["squeeze"]
+    assert squeeze.success and squeeze.min_distance_mm >= -10.5
+    links = _link_distances(rt, X, G.actuators_squeeze)
+    fingers = set(_finger_links(rt))
+    # only the fingers press in, by at most the 1 cm inward shift; the palm keeps clear
+    assert all(d >= -0.5e-3 for link, d in links.items() if link not in fingers), links
+    assert all(d >= -10.5e-3 for d in links.values()), links
+    assert np.all(d_squeeze < d_grasp - 1e-3)  # every fingertip moves in
+    # The issue's criterion: each fingertip 0.5-1.5 cm inside the surface, unless one of its
+    # finger's links already presses the full 1 cm in or one of its joints is at a limit.
+    # Those exceptions are the hands' geometry: the Inspire's tip frames sit ~8 mm behind
+    # their pads, the Leap's thumb tip frame sits away from the link that touches and its
+    # index finger runs out of flexion (see the issue note).
+    lo, hi = rt.actuator_bounds
+    q = np.asarray(G.actuators_squeeze)
+    at_limit = (q <= lo + 1e-6) | (q >= hi - 1e-6)
+    for finger, depth in zip(rt.spec.fingers, -d_squeeze, strict=True):
+        own = [links.get(link, np.inf) for link in [*finger.force_links, _tip_link(rt, finger)]]
+        limited = any(
+            at_limit[i] for i, a in enumerate(rt.spec.actuators) if a.finger == finger.name
+        )
+        assert depth <= 0.015 + 1e-4, (finger.name, depth)
+        assert depth >= 0.005 or min(own) <= -9.5e-3 or limited, (finger.name, depth, min(own))
+    if rt.spec.name == "shadow":  # every Shadow fingertip meets it
+        assert np.all((-d_squeeze >= 0.005) & (-d_squeeze <= 0.015)), d_squeeze
+    _check_limits_and_couplers(rt, joint_names=G.joint_names, q=G.q_squeeze)
+
+
+def _tip_link(rt, finger):
+    return rt.plant.GetFrameByName(finger.tip_frame).body().name()
+
+
+def test_grasp_poses_round_trip_through_json(can_grasp_poses, tmp_path):
+    from omnidex_drake.retarget import RobotGrasp
+
+    rt, G = can_grasp_poses
     for key in ("q_pre", "q_grasp", "q_squeeze"):
         _check_limits_and_couplers(rt, joint_names=G.joint_names, q=getattr(G, key))
     for n in G.contact_normals.values():
         assert np.linalg.norm(n) == pytest.approx(1.0, abs=1e-6)
     G.save(tmp_path / "grasp.json")
     back = RobotGrasp.load(tmp_path / "grasp.json")
-    assert (
-        back.q_squeeze == G.q_squeeze
-        and back.diagnostics["pre"].status == G.diagnostics["pre"].status
+    assert back == G
+    np.testing.assert_allclose(
+        back.X_OH_pre_transform.GetAsMatrix4(), G.X_OH_pre_transform.GetAsMatrix4()
     )
-    np.testing.assert_allclose(back.X_OH_transform.GetAsMatrix4(), X.GetAsMatrix4())
+    # a file written before X_OH_pre and the per-finger distances were recorded still loads
+    data = json.loads((tmp_path / "grasp.json").read_text())
+    del data["X_OH_pre"]
+    for d in data["diagnostics"].values():
+        del d["fingertip_surface_distance_mm"], d["wrist_backoff_mm"]
+    (tmp_path / "old.json").write_text(json.dumps(data))
+    old = RobotGrasp.load(tmp_path / "old.json")
+    assert old.X_OH_pre is None and old.diagnostics["pre"].fingertip_surface_distance_mm == {}
+    np.testing.assert_allclose(old.X_OH_pre_transform.GetAsMatrix4(), G.X_OH)
+
+
+def test_wrist_backoff_moves_the_held_wrist_only_back_along_the_palm_normal(can_retargeter):
+    rt = can_retargeter
+    targets, X0, q_open = _around_the_can(rt, 0.0349, closure=0.65)
+    far = {f: (p + np.array([-0.1, 0.0, 0.0]), w) for f, (p, w) in targets.items()}
+    r = rt.solve(targets=far, X_OH_init=X0, q_init=q_open, fix_wrist=True, wrist_backoff=0.03)
+    offset = r.X_OH.translation() - X0.translation()
+    back = -(X0.rotation().matrix() @ np.asarray(rt.spec.palm_normal_H))
+    assert r.success
+    assert 0.0 <= offset @ back <= 0.03 + 1e-9
+    np.testing.assert_allclose(offset, (offset @ back) * back, atol=1e-6)
+    np.testing.assert_allclose(r.X_OH.rotation().matrix(), X0.rotation().matrix(), atol=1e-9)
+    with pytest.raises(ValueError, match="no link 'nose'"):
+        rt.solve(targets=far, X_OH_init=X0, q_init=q_open, link_min_distance={"nose": 0.0})
 
 
 def test_a_file_that_is_not_a_grasp_is_refused(tmp_path):

@@ -1,5 +1,6 @@
 """Human grasps of every catalogue object, retargeted to every hand: the result never
-penetrates the object by more than 0.5 mm, and limits and couplers hold."""
+penetrates the object by more than 0.5 mm, and limits and couplers hold; their pre-grasps open
+every fingertip 4.5 cm from the surface and their squeezes keep to their bounds."""
 
 import numpy as np
 import pytest
@@ -41,3 +42,27 @@ def test_object_set_grasps_do_not_penetrate(hand):
         else:
             failures.append((name, result.status))
     assert len(failures) <= 1, failures  # failures are reported, never a penetrating success
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("hand", available_hands())
+def test_object_set_pre_grasps_open_every_fingertip_4_5_cm(hand):
+    """The pre-grasp criterion on every catalogue object; the squeeze keeps its bounds."""
+    from omnidex_drake.retarget import grasp_poses
+
+    short = []
+    for name in available_objects():
+        rt = GraspRetargeter(hand=hand, object_name=name, table=True)
+        result = rt.retarget(human_side_grasp(rt))
+        if not result.success:
+            continue  # reported by the test above
+        G = grasp_poses(rt, result, object_name=name)
+        pre, squeeze = G.diagnostics["pre"], G.diagnostics["squeeze"]
+        assert pre.success and pre.min_distance_mm >= -0.5, (name, pre.status)
+        assert squeeze.success and squeeze.min_distance_mm >= -10.5, (name, squeeze.status)
+        if min(pre.fingertip_surface_distance_mm.values()) < 45.0:
+            short.append((name, pre.fingertip_surface_distance_mm))
+        assert pre.wrist_backoff_mm <= 60.0 + 1e-6
+        for key in ("q_pre", "q_squeeze"):
+            _check_limits_and_couplers(rt, joint_names=G.joint_names, q=getattr(G, key))
+    assert not short, short

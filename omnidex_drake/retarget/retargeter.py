@@ -1,25 +1,50 @@
-"""Retargeting step 2: a Drake ``InverseKinematics`` program that fits the robot hand to the
-human hand's keypoints in the object frame O, under joint limits, couplers and collision.
+"""Retargeting step 2: fit the robot hand to the human hand's keypoints in the object frame O,
+under joint limits, couplers and collision.
 
-Decision variables: the hand base's free-floating pose in O and every hand joint. Cost: the
+Unknowns: the hand base's free-floating pose in O and the hand's actuated joints (every coupler
+follower is computed from its leader, so couplers hold exactly, and each leader is bounded by
+its own limits and those its followers impose, so no joint leaves its limits). Cost: the
 weighted squared distance between each spec correspondence frame and its human keypoint
 (fingertips with the spec weight, intermediate joints scaled by
-``RetargetConfig.intermediate_weight``). Constraints: joint limits and the model's couplers
-(``InverseKinematics`` adds both), and a minimum signed distance between the hand's collision
-geometry and the object and table. Solved with SNOPT by default, with a fallback solver,
-warm-started from copy-init. The scene is O = world: the catalogue object welded at the origin
-(its frame sits on its support surface) and the table top at z = 0 under it.
+``RetargetConfig.intermediate_weight``). Constraints: a lower bound on the signed distance
+between each of the hand's collision geometries and the object and table, optionally with
+other bounds for named links (a squeeze lets the fingers press in while the palm keeps clear;
+a pre-grasp keeps the fingertip links far out). The wrist may also be held, or held but free
+to back away along the palm normal.
+
+The default solver ("SQP") is a trust-region sequential quadratic program with the exact
+Gauss-Newton Hessian of the fingertip cost: at each iterate the plant's C++ kinematics give the
+residuals and their Jacobians, SceneGraph gives every hand-object/table geometry pair within
+``influence_distance`` with its witness points, each pair becomes one linearised distance
+constraint, and the quadratic program (with the joint limits and the trust region as bounds) is
+a Drake ``MathematicalProgram`` solved by Clarabel; steps are accepted on an L1 merit function. It
+converges in a few tens of iterations where a quasi-Newton NLP solver needs hundreds of
+evaluations. The Drake ``InverseKinematics`` program of the same problem (SNOPT, IPOPT or NLopt,
+with ``AddMinimumDistanceLowerBoundConstraint`` or per-pair distance constraints) is the
+fallback, or the first solver when configured. Whatever solved it, the reported signed
+distance is measured directly. The scene is O = world: the catalogue object welded at the
+origin (its frame sits on its support surface) and the table top at z = 0 under it.
 """
 
 import dataclasses as dc
+import math
 import time
+from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import SceneGraph
-from pydrake.math import RigidTransform
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
-from pydrake.solvers import IpoptSolver, NloptSolver, SnoptSolver, SolverOptions
+from pydrake.multibody.tree import BodyIndex, JacobianWrtVariable
+from pydrake.solvers import (
+    ClarabelSolver,
+    IpoptSolver,
+    MathematicalProgram,
+    NloptSolver,
+    SnoptSolver,
+    SolverOptions,
+)
 from pydrake.systems.framework import DiagramBuilder
 
 from omnidex_drake.hands import HandSpec, load_hand_spec
@@ -29,39 +54,70 @@ from omnidex_drake.paths import make_parser
 from omnidex_drake.retarget.copy_init import copy_init
 from omnidex_drake.station.sim_station import TABLE_MODEL, hand_joint_limits
 
+SQP = "SQP"
 SOLVERS = {"SNOPT": SnoptSolver, "IPOPT": IpoptSolver, "NLopt": NloptSolver}
 # The table frame sits on its top under the arm base, the top spanning x in [-0.3, 0.9]
 # (models/scenes/table.sdf): put the object over the middle of the top.
 X_OT = RigidTransform([-0.3, 0.0, 0.0])
+# The SQP's unknowns in scaled units, so that one trust region fits them all: a unit step of
+# a finger joint is 1 rad (about 5 cm at a fingertip); of the wrist 1/3 rad of rotation or
+# 5 cm of translation, which move the fingertips about as far.
+_ROTATION_UNIT = 1.0 / 3.0
+_TRANSLATION_UNIT = 0.05
+_MM = 1000.0  # the SQP's residuals and distances are in mm (well-scaled QPs)
+# The trust region may grow to this multiple of RetargetConfig.trust_region.
+_LARGEST_REGION = 3.0
+# A held wrist that may back off pays for it, in mm² of fingertip cost per mm: it backs off
+# only while that buys the fingertips more (and as the distance bounds need).
+_BACKOFF_PRICE = 50.0
 
 
 @dc.dataclass(kw_only=True)
 class RetargetConfig:
     """How the retargeting program is set up and solved."""
 
-    # Solver: "SNOPT", "IPOPT" or "NLopt".
-    solver: str = "SNOPT"
-    # Solver tried when the first fails; empty for none.
-    fallback_solver: str = "IPOPT"
+    # Solver: "SQP" (this module's trust-region SQP), "SNOPT", "IPOPT" or "NLopt" (Drake
+    # InverseKinematics).
+    solver: str = SQP
+    # Solver tried when the first fails (from the same start); empty for none.
+    fallback_solver: str = "SNOPT"
     # Lower bound on the signed distance between hand geometry and the object / table (m).
     min_distance: float = 0.0
-    # Pairs closer than min_distance + this are constrained (m).
+    # Geometry pairs closer than their bound + this are constrained (m).
     influence_distance: float = 0.02
     # Scale on the spec weights of the correspondences that are not fingertips.
     intermediate_weight: float = 1.0
-    # Fit without the distance constraint first and start the constrained solve there.
+    # NLP solvers: fit without the distance constraint first and start the constrained
+    # solve there (the SQP starts from the penetration-free start directly).
     collision_free_first: bool = True
-    # A solution may come closer than min_distance by this much and still count (m).
+    # A solution may come closer than its bound by this much and still count (m).
     distance_tolerance: float = 5e-4
     # A fingertip within this distance of its target counts as reached (m).
     reached_tolerance: float = 0.002
+    # SQP: iterations at most (each one QP and one kinematics + distance evaluation).
+    max_iterations: int = 40
+    # SQP: initial trust-region half-width, in scaled units (above); it grows to at most 3×.
+    trust_region: float = 0.3
+    # SQP: the linearised distance constraints ask for this much beyond the bound (m), which
+    # absorbs the curvature of the surfaces over a step.
+    margin: float = 1e-4
+    # SQP: stop once an accepted step is predicted to improve the (weighted) RMS fingertip
+    # distance by less than this (m).
+    tip_tolerance: float = 5e-5
+    # SQP: weight of the constraint violation in the merit function (m² of cost per m).
+    penalty: float = 0.1
 
     def validate(self) -> None:
+        allowed = sorted([SQP, *SOLVERS])
         for name in (self.solver, self.fallback_solver):
-            if name and name not in SOLVERS:
-                raise ValueError(f"unknown solver {name!r}; allowed values: {sorted(SOLVERS)}")
+            if name and name not in allowed:
+                raise ValueError(f"unknown solver {name!r}; allowed values: {allowed}")
         if not (np.isfinite(self.min_distance) and self.influence_distance > 0):
             raise ValueError("min_distance must be finite and influence_distance positive")
+        if self.max_iterations < 1 or not (self.trust_region > 0 and self.penalty > 0):
+            raise ValueError("max_iterations >= 1, trust_region > 0 and penalty > 0 required")
+        if not (self.margin >= 0 and self.tip_tolerance >= 0):
+            raise ValueError("margin and tip_tolerance must be >= 0")
 
 
 @dc.dataclass(kw_only=True)
@@ -79,17 +135,43 @@ class RetargetResult:
     actuator_names: list[str]
     q_actuated: np.ndarray
     fingertip_error_m: dict[str, float]
+    # Smallest signed distance between the hand and the object / table, measured (m).
     min_distance_m: float
     solve_time_s: float
     # success, and every fingertip within RetargetConfig.reached_tolerance of its target.
     reached: bool
+    # Iterations of the solver that produced the result (SQP iterations; NLP solvers: 0).
+    iterations: int = 0
+
+
+@dc.dataclass(kw_only=True)
+class _Problem:
+    """One solve's fixed data, as the SQP uses it."""
+
+    groups: list  # (body frame, 3×k points in it) of the target frames, body by body
+    targets: np.ndarray  # (n, 3) in group order
+    sqrt_w: np.ndarray  # (3n,)
+    bound: float  # signed-distance bound (m) ...
+    link_bounds: dict[int, float]  # ... and the links (body index) with another bound
+    B: np.ndarray  # wrist twist [w; v] in O per scaled wrist unknown, 6×k
+    T: np.ndarray  # generalised velocities per unknown, nv×(k + actuators)
+    lower: np.ndarray  # bounds of the unknowns (scaled wrist coordinates, then actuators)
+    upper: np.ndarray
+    linear: np.ndarray  # a linear cost on the unknowns (mm² per unit): the back-off's price
+
+
+def _exp_so3(w: np.ndarray) -> np.ndarray:
+    """The rotation matrix of the rotation vector ``w`` (Rodrigues)."""
+    theta = float(np.linalg.norm(w))
+    K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+    if theta < 1e-12:
+        return np.eye(3) + K
+    return np.eye(3) + np.sin(theta) / theta * K + (1 - np.cos(theta)) / theta**2 * (K @ K)
 
 
 def _mesh_sdf(path: str) -> str:
     """An SDF model of a user's mesh (its frame = O) for collision: Drake uses the mesh's
     convex hull for distance queries (a non-convex mesh should be decomposed first)."""
-    from pathlib import Path
-
     mesh = Path(path).expanduser().resolve()
     if not mesh.is_file():
         raise FileNotFoundError(f"mesh {path!r} does not exist")
@@ -167,11 +249,67 @@ class GraspRetargeter:
             if self._object is not None
             else set()
         )
-        self._hand_geometries = {
-            g.get_value()
-            for b in plant.GetBodyIndices(self._hand)
-            for g in plant.GetCollisionGeometriesForBody(plant.get_body(b))
-        }
+        self._init_kinematics()
+
+    def _init_kinematics(self) -> None:
+        """The actuator → joint maps, the leaders' effective bounds and the hand geometry table
+        the SQP works with."""
+        p, spec, hand = self._plant, self.spec, self._hand
+        na, nq, nv = len(spec.actuators), p.num_positions(), p.num_velocities()
+        S_q, s0, S_v = np.zeros((nq, na)), np.zeros(nq), np.zeros((nv, na))
+        lo, hi = self._lower.copy(), self._upper.copy()
+        column, driven = {}, set()
+        for i, a in enumerate(spec.actuators):
+            j = p.GetJointByName(a.joint, hand)
+            S_q[j.position_start(), i] = S_v[j.velocity_start(), i] = 1.0
+            column[a.joint] = i
+            driven.add(a.joint)
+        for c in spec.couplers:
+            if c.leader not in column:
+                raise ValueError(f"coupler leader {c.leader!r} is not actuated")
+            i, f = column[c.leader], p.GetJointByName(c.follower, hand)
+            S_q[f.position_start(), i] = S_v[f.velocity_start(), i] = c.ratio
+            s0[f.position_start()] = c.offset
+            driven.add(c.follower)
+            # the follower's limits bound the leader
+            f_lo = (f.position_lower_limits()[0] - c.offset) / c.ratio
+            f_hi = (f.position_upper_limits()[0] - c.offset) / c.ratio
+            lo[i], hi[i] = max(lo[i], min(f_lo, f_hi)), min(hi[i], max(f_lo, f_hi))
+        undriven = [j.name() for j in self._joints if j.name() not in driven]
+        if undriven or np.any(lo > hi):
+            raise ValueError(
+                f"hand {spec.name!r}: joints {undriven} are neither actuated nor coupled, "
+                "or coupled limits leave an actuator no range"
+            )
+        self._S_q, self._s0, self._S_v = S_q, s0, S_v
+        self._u_lower, self._u_upper = lo, hi
+        self._q_base = self._base.floating_positions_start()
+        self._v_base = self._base.floating_velocities_start_in_v()
+        inspector = self._scene_graph.model_inspector()
+        # geometry id → (body index, body frame, R_BG, p_BG)
+        self._hand_geometry_info = {}
+        for b in p.GetBodyIndices(hand):
+            body = p.get_body(b)
+            for g in p.GetCollisionGeometriesForBody(body):
+                X_BG = inspector.GetPoseInFrame(g)
+                self._hand_geometry_info[g.get_value()] = (
+                    int(b),
+                    body.body_frame(),
+                    X_BG.rotation().matrix(),
+                    X_BG.translation(),
+                )
+        self._hand_geometries = set(self._hand_geometry_info)
+        self._environment_geometry_ids = [
+            g
+            for b in map(BodyIndex, range(p.num_bodies()))
+            if p.get_body(b).model_instance() != hand
+            for g in p.GetCollisionGeometriesForBody(p.get_body(b))
+        ]
+        self._hand_geometry_ids = [
+            g
+            for b in p.GetBodyIndices(hand)
+            for g in p.GetCollisionGeometriesForBody(p.get_body(b))
+        ]
 
     @property
     def plant(self) -> MultibodyPlant:
@@ -184,21 +322,25 @@ class GraspRetargeter:
             np.array([j.position_upper_limits()[0] for j in self._joints]),
         )
 
+    @property
+    def actuator_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """The actuators' effective bounds (own limits ∩ the limits their followers impose)."""
+        return self._u_lower.copy(), self._u_upper.copy()
+
     # ---- state helpers ---------------------------------------------------------------------
+    def _positions(self, X_OH: RigidTransform, q_actuated: np.ndarray) -> np.ndarray:
+        q = self._S_q @ np.asarray(q_actuated, float) + self._s0
+        i = self._q_base
+        q[i : i + 4] = X_OH.rotation().ToQuaternion().wxyz()
+        q[i + 4 : i + 7] = X_OH.translation()
+        return q
+
     def set_state(self, X_OH: RigidTransform, q_actuated: np.ndarray) -> np.ndarray:
         """Puts the hand at X_OH with the actuators at q (followers on their couplers);
         returns the plant's position vector."""
-        p, ctx = self._plant, self._plant_context
-        p.SetFreeBodyPose(ctx, self._base, X_OH)
-        leaders = {}
-        for a, q in zip(self.spec.actuators, q_actuated, strict=True):
-            p.GetJointByName(a.joint, self._hand).set_angle(ctx, float(q))
-            leaders[a.joint] = float(q)
-        for c in self.spec.couplers:
-            p.GetJointByName(c.follower, self._hand).set_angle(
-                ctx, c.ratio * leaders[c.leader] + c.offset
-            )
-        return p.GetPositions(ctx).copy()
+        q = self._positions(X_OH, q_actuated)
+        self._plant.SetPositions(self._plant_context, q)
+        return q
 
     def frame_positions(self, frames: list[str]) -> np.ndarray:
         """Positions in O of the named hand frames at the current state, shape (n, 3)."""
@@ -235,14 +377,39 @@ class GraspRetargeter:
     def min_distance(self) -> float:
         """The smallest signed distance between the hand and anything else at the current
         state (m); +inf when nothing is within 10 cm."""
-        query = self._query()
-        d = np.inf
-        for pair in query.ComputeSignedDistancePairwiseClosestPoints(0.1):
-            a = pair.id_A.get_value() in self._hand_geometries
-            b = pair.id_B.get_value() in self._hand_geometries
-            if a != b:
-                d = min(d, pair.distance)
-        return float(d)
+        return self._clearance(0.0, {}, 0.1)[0]
+
+    def _clearance(
+        self, bound: float, link_bounds: dict[int, float], reach: float
+    ) -> tuple[float, float]:
+        """(smallest signed distance between the hand and anything else, smallest excess of
+        a pair's distance over its bound: against the object ``link_bounds`` (body index →
+        bound) or ``bound``, against the table ``bound``) at the current state (m), over the
+        pairs within their bound + ``reach`` (+inf if none)."""
+        d, excess = np.inf, np.inf
+        for pair in self._query().ComputeSignedDistancePairwiseClosestPoints(
+            reach + max([bound, *link_bounds.values()])
+        ):
+            a = self._hand_geometry_info.get(pair.id_A.get_value())
+            b = self._hand_geometry_info.get(pair.id_B.get_value())
+            if (a is None) != (b is None):
+                other = pair.id_B if a else pair.id_A
+                own = other.get_value() in self._object_geometries  # link bounds: object only
+                e = pair.distance - (link_bounds.get((a or b)[0], bound) if own else bound)
+                if e <= reach:
+                    d, excess = min(d, pair.distance), min(excess, e)
+        return float(d), float(excess)
+
+    def link_bounds(self, bounds: dict[str, float]) -> dict[int, float]:
+        """Hand link name → distance bound, as body index → bound (names checked)."""
+        out = {}
+        for name, value in bounds.items():
+            if not self._plant.HasBodyNamed(name, self._hand):
+                raise ValueError(f"hand {self.spec.name!r} has no link {name!r}")
+            if not np.isfinite(value):
+                raise ValueError(f"distance bound for {name!r} must be finite, got {value}")
+            out[int(self._plant.GetBodyByName(name, self._hand).index())] = float(value)
+        return out
 
     # ---- solving ---------------------------------------------------------------------------
     def targets_from_human(self, human: HumanHand) -> dict[str, tuple[np.ndarray, float]]:
@@ -268,16 +435,27 @@ class GraspRetargeter:
         q_init: np.ndarray,
         fix_wrist: bool = False,
         min_distance: float | None = None,
+        link_min_distance: dict[str, float] | None = None,
+        wrist_backoff: float = 0.0,
     ) -> RetargetResult:
-        """Fits the frames in ``targets`` (frame → (point in O, weight)) from an initial guess.
+        """Fits the frames in ``targets`` (frame → (point in O, weight)) from an initial guess
+        (``q_init``: actuator positions).
 
-        With ``fix_wrist`` the hand base stays at ``X_OH_init`` and only the joints move;
-        ``min_distance`` overrides the configured lower bound on the hand's signed distance to
-        the object and table (negative: a penetration allowed, as for a squeeze pose).
+        With ``fix_wrist`` the hand base stays at ``X_OH_init`` and only the joints move, or,
+        with ``wrist_backoff`` > 0, it may also back away from the object along the palm
+        normal by up to that much (m). ``min_distance`` overrides the configured lower bound
+        on the hand's signed distance to the object and table (negative: a penetration
+        allowed); ``link_min_distance`` (hand link name → bound) sets other bounds for some
+        links against the object (a squeeze lets the fingers press in while the palm keeps
+        clear; a pre-grasp keeps the fingertips far from it); against the table every link
+        keeps ``min_distance``.
         """
         bound = self.config.min_distance if min_distance is None else float(min_distance)
         if not np.isfinite(bound):
             raise ValueError(f"min_distance must be finite, got {min_distance}")
+        links = self.link_bounds(link_min_distance or {})
+        if not (np.isfinite(wrist_backoff) and wrist_backoff >= 0):
+            raise ValueError(f"wrist_backoff must be finite and >= 0, got {wrist_backoff}")
         for frame, (point, weight) in targets.items():
             if not self._plant.HasFrameNamed(frame, self._hand):
                 raise ValueError(f"hand {self.spec.name!r} has no frame {frame!r}")
@@ -286,74 +464,328 @@ class GraspRetargeter:
             if not (np.isfinite(weight) and weight >= 0):
                 raise ValueError(f"weight for {frame!r} must be finite and >= 0")
         start = time.perf_counter()
-        q_init = np.clip(q_init, self._lower, self._upper)
-        q0 = (
-            self.set_state(X_OH_init, q_init) if fix_wrist else self._clear_start(X_OH_init, q_init)
-        )
-        result, solver_name, feasible, q = None, "", False, q0
-        starts = [q0]
-        if self._has_environment and self.config.collision_free_first:
-            # a fit without the distance constraint is cheap and lands next to the answer;
-            # the constrained solve then only has to push the hand out of contact
-            prog, q_vars = self._program(targets, None, q0 if fix_wrist else None)
-            first = SOLVERS[self.config.solver]().Solve(prog, q0)
-            q_free = self._normalized(first.GetSolution(q_vars))
-            self._plant.SetPositions(self._plant_context, q_free)
-            if first.is_success() and self.min_distance() >= bound:
-                # the unconstrained optimum is already clear of everything: it is the answer
-                result, solver_name, feasible, q = first, self.config.solver, True, q_free
-            starts = [q_free, q0]  # then the penetration-free start, if that fails
-        attempts = [
-            (s0, n) for s0 in starts for n in (self.config.solver, self.config.fallback_solver) if n
-        ]
-        for q_start, name in attempts:
+        q_init = np.clip(np.asarray(q_init, float), self._u_lower, self._u_upper)
+        if fix_wrist:
+            self.set_state(X_OH_init, q_init)
+            X0 = X_OH_init
+        else:
+            X0 = self._clear_start(X_OH_init, q_init)
+        axis = -(X0.rotation().matrix() @ np.asarray(self.spec.palm_normal_H, float))
+        backoff = wrist_backoff if fix_wrist else 0.0
+        # the SQP, or a run of NLP solvers (tried start by start, as one), in order
+        stages: list[list[str]] = []
+        for n in dict.fromkeys(n for n in (self.config.solver, self.config.fallback_solver) if n):
+            if n != SQP and stages and stages[-1][0] != SQP:
+                stages[-1].append(n)
+            else:
+                stages.append([n])
+        feasible, status, iterations, tried = False, "", 0, []
+        for stage in stages:
+            if stage == [SQP]:
+                name = SQP
+                q, status, iterations = self._sqp(
+                    targets, X0, q_init, fix_wrist, bound, links, axis, backoff
+                )
+            else:
+                q, name, status = self._solve_nlp(
+                    stage, targets, X0, q_init, fix_wrist, bound, links, axis, backoff
+                )
+                iterations = 0
+            self._plant.SetPositions(self._plant_context, q)
+            feasible = not status.startswith("failed") and self._is_clear(bound, links)
             if feasible:
                 break
-            solver_name = name
-            prog, q_vars = self._program(targets, bound, q0 if fix_wrist else None)
-            solver = SOLVERS[name]()
-            options = SolverOptions()
-            if name == "IPOPT":  # bound the time a hard problem can take
-                options.SetOption(solver.solver_id(), "max_iter", 300)
-            if name == "SNOPT":
-                options.SetOption(solver.solver_id(), "Major iterations limit", 300)
-            result = solver.Solve(prog, q_start, options)
-            q = self._normalized(result.GetSolution(q_vars))
-            feasible = result.is_success() or prog.CheckSatisfied(prog.GetAllConstraints(), q, 1e-5)
-            if feasible and self._has_environment:
-                # the distance constraint is a smoothed penalty: check the distance itself
-                self._plant.SetPositions(self._plant_context, q)
-                feasible = self.min_distance() >= bound - self.config.distance_tolerance
+            tried.append(f"{name}: {status}, not clear")
+        if tried and feasible:  # say which solvers failed before this one
+            status += f" (after {'; '.join(tried)})"
         elapsed = time.perf_counter() - start
-        self._plant.SetPositions(self._plant_context, q)
-        return self._report(targets, result, feasible, solver_name, elapsed)
+        return self._report(targets, feasible, name, status, elapsed, iterations)
+
+    def _is_clear(self, bound: float, links: dict[int, float]) -> bool:
+        """Every distance bound holds at the current state, within the tolerance."""
+        tolerance = self.config.distance_tolerance
+        return not self._has_environment or self._clearance(bound, links, 0.0)[1] >= -tolerance
+
+    def _clear_start(self, X_OH: RigidTransform, q: np.ndarray) -> RigidTransform:
+        """The initial wrist pose, backed away from the object along the palm normal (1 cm
+        steps, up to 10 cm) while it penetrates: local solvers recover badly from deep
+        penetration. Leaves the plant at that start."""
+        self.set_state(X_OH, q)
+        if not self._has_environment:
+            return X_OH
+        back = -(X_OH.rotation().matrix() @ np.asarray(self.spec.palm_normal_H, float))
+        X = X_OH
+        for step in range(1, 11):
+            if self._clearance(self.config.min_distance - 1e-3, {}, 0.0)[1] >= 0:
+                break  # clear (to within 1 mm)
+            X = RigidTransform(X_OH.rotation(), X_OH.translation() + 0.01 * step * back)
+            self.set_state(X, q)
+        return X
+
+    # ---- the SQP ---------------------------------------------------------------------------
+    def _problem(self, targets, fix_wrist, bound, links, axis, backoff) -> _Problem:
+        p = self._plant
+        groups: dict[int, list] = {}
+        for frame_name, (point, weight) in targets.items():
+            frame = p.GetFrameByName(frame_name, self._hand)
+            entry = groups.setdefault(int(frame.body().index()), [frame.body().body_frame()])
+            entry.append((frame.GetFixedPoseInBodyFrame().translation(), point, weight))
+        order = [item for g in groups.values() for item in g[1:]]
+        if not fix_wrist:
+            B = np.diag([_ROTATION_UNIT] * 3 + [_TRANSLATION_UNIT] * 3)
+            w_lo, w_hi = np.full(6, -np.inf), np.full(6, np.inf)
+        elif backoff > 0:
+            B = np.concatenate([np.zeros(3), _TRANSLATION_UNIT * axis])[:, None]
+            w_lo, w_hi = np.zeros(1), np.array([backoff / _TRANSLATION_UNIT])
+            price = _BACKOFF_PRICE * _TRANSLATION_UNIT * _MM
+        else:
+            B, w_lo, w_hi = np.zeros((6, 0)), np.zeros(0), np.zeros(0)
+        if not (fix_wrist and backoff > 0):
+            price = 0.0
+        T = np.zeros((p.num_velocities(), B.shape[1] + len(self._u_lower)))
+        T[self._v_base : self._v_base + 6, : B.shape[1]] = B
+        T[:, B.shape[1] :] = self._S_v
+        return _Problem(
+            groups=[(g[0], np.column_stack([item[0] for item in g[1:]])) for g in groups.values()],
+            targets=np.array([item[1] for item in order], float).reshape(-1, 3),
+            sqrt_w=np.repeat(np.sqrt([item[2] for item in order]), 3),
+            bound=bound,
+            link_bounds=links,
+            B=B,
+            T=T,
+            lower=np.concatenate([w_lo, self._u_lower]),
+            upper=np.concatenate([w_hi, self._u_upper]),
+            linear=np.concatenate([np.full(B.shape[1], price), np.zeros(len(self._u_lower))]),
+        )
+
+    def _evaluate(self, prob: _Problem, X: RigidTransform, x: np.ndarray):
+        """At the wrist pose X and unknowns x: the weighted fingertip residuals and their
+        Jacobian (mm), and for every hand-environment pair within its bound + influence
+        distance its distance minus its bound and the gradient of its distance (mm)."""
+        p, ctx = self._plant, self._plant_context
+        world, kv = p.world_frame(), JacobianWrtVariable.kV
+        k = prob.B.shape[1]
+        p.SetPositions(ctx, self._positions(X, x[k:]))
+        points = [p.CalcPointsPositions(ctx, f, P, world) for f, P in prob.groups]
+        points = np.hstack(points) if points else np.zeros((3, 0))
+        r = prob.sqrt_w * (points.T - prob.targets).reshape(-1) * _MM
+        rows = [np.zeros((0, p.num_velocities()))] + [
+            p.CalcJacobianTranslationalVelocity(ctx, kv, f, P, world, world) for f, P in prob.groups
+        ]
+        n_tip = len(r)
+        excess, by_body = [], {}
+        if self._has_environment:
+            reach = self.config.influence_distance
+            info = self._hand_geometry_info
+            for pair in self._query().ComputeSignedDistancePairwiseClosestPoints(
+                max([prob.bound, *prob.link_bounds.values()]) + reach
+            ):
+                a, b = info.get(pair.id_A.get_value()), info.get(pair.id_B.get_value())
+                if (a is None) == (b is None):
+                    continue
+                body, frame, R_BG, p_BG = a or b
+                # a link's own bound holds against the object; against the table, the default
+                if (pair.id_B if a else pair.id_A).get_value() in self._object_geometries:
+                    e = pair.distance - prob.link_bounds.get(body, prob.bound)
+                else:
+                    e = pair.distance - prob.bound
+                if e > reach:
+                    continue
+                # the hand's witness point in its geometry frame, and the direction in which
+                # moving it increases the distance
+                p_GC, n = (pair.p_ACa, pair.nhat_BA_W) if a else (pair.p_BCb, -pair.nhat_BA_W)
+                if not math.isfinite(n[0]):  # no defined normal (e.g. touching edges)
+                    n = np.zeros(3)
+                entry = by_body.get(body)
+                if entry is None:
+                    entry = by_body[body] = (frame, [], [], [])
+                entry[1].append(R_BG @ p_GC + p_BG)
+                entry[2].append(n)
+                entry[3].append(len(excess))
+                excess.append(e)
+        order = []
+        for frame, points_B, normals, index in by_body.values():
+            Jc = p.CalcJacobianTranslationalVelocity(
+                ctx, kv, frame, np.column_stack(points_B), world, world
+            ).reshape(len(index), 3, -1)
+            rows.append(np.einsum("ki,kij->kj", np.array(normals), Jc))
+            order += index
+        J_all = np.vstack(rows) @ prob.T  # per generalised velocity → per unknown
+        J = (prob.sqrt_w * _MM)[:, None] * J_all[:n_tip]
+        G = np.empty((len(excess), J.shape[1]))
+        G[order] = J_all[n_tip:] * _MM
+        return r, J, np.array(excess) * _MM, G
+
+    def _sqp(self, targets, X0, u0, fix_wrist, bound, links, axis, backoff):
+        """The trust-region SQP (module docstring) from (X0, u0); returns (plant positions,
+        status, iterations)."""
+        cfg = self.config
+        prob = self._problem(targets, fix_wrist, bound, links, axis, backoff)
+        k = prob.B.shape[1]
+        margin, rho = cfg.margin * _MM, cfg.penalty * _MM  # mm; mm² of cost per mm
+        largest = _LARGEST_REGION * cfg.trust_region
+
+        def merit(r, e, x):
+            return 0.5 * r @ r + prob.linear @ x + rho * np.sum(np.maximum(0.0, -e))
+
+        def moved(X, x, x_new):
+            if k == 0:
+                return X
+            tw = prob.B @ (x_new[:k] - x[:k])
+            R = RotationMatrix(_exp_so3(tw[:3]) @ X.rotation().matrix())
+            return RigidTransform(R, X.translation() + tw[3:])
+
+        X, x = X0, np.concatenate([np.zeros(k), np.clip(u0, self._u_lower, self._u_upper)])
+        r, J, e, G = self._evaluate(prob, X, x)
+        phi, delta, cap = merit(r, e, x), cfg.trust_region, largest
+        best = (phi, X, x) if np.all(e >= -1e-3) else None  # the best iterate clear of all
+        status, iteration = "iteration limit", 0
+        while iteration < cfg.max_iterations:
+            iteration += 1
+            dz = self._qp_step(
+                J, r, prob.linear, G, e - margin, prob.lower - x, prob.upper - x, delta, rho
+            )
+            if dz is None:  # the QP solver failed: try a smaller region
+                delta *= 0.25
+                if delta < 1e-6:
+                    status = "QP failed"
+                    break
+                continue
+            pred = phi - (
+                0.5 * np.sum((r + J @ dz) ** 2)
+                + prob.linear @ (x + dz)
+                + rho * np.sum(np.maximum(0, -(e + G @ dz)))
+            )
+            # a step's predicted change of the RMS fingertip distance is pred / √(2φn)
+            negligible = cfg.tip_tolerance * _MM * np.sqrt(2 * max(phi, 1e-12) * len(r))
+            if pred < negligible and np.all(e >= -1e-3):  # clear, and nothing left to gain
+                status = "converged"
+                break
+            x_new = np.clip(x + dz, prob.lower, prob.upper)
+            X_new = moved(X, x, x_new)
+            trial = self._evaluate(prob, X_new, x_new)
+            phi_new = merit(trial[0], trial[2], x_new)
+            if phi_new > phi and np.sum(np.maximum(0, -trial[2])) > np.sum(np.maximum(0, -e)):
+                # a second-order correction: back onto the violated constraints' linearisation
+                # at the trial point (the surfaces curve away under a tangential step)
+                bad = trial[2] < margin
+                G_bad = trial[3][bad]
+                if len(G_bad):
+                    w = np.linalg.lstsq(G_bad @ G_bad.T, margin - trial[2][bad], rcond=None)[0]
+                    x_soc = np.clip(x_new + G_bad.T @ w, prob.lower, prob.upper)
+                    X_soc = moved(X, x, x_soc)
+                    soc = self._evaluate(prob, X_soc, x_soc)
+                    phi_soc = merit(soc[0], soc[2], x_soc)
+                    if phi_soc < phi_new:
+                        x_new, X_new, trial, phi_new = x_soc, X_soc, soc, phi_soc
+            ratio = (phi - phi_new) / pred if pred > 0 else -1.0
+            if ratio > 1e-3:  # accepted
+                step = np.abs(x_new - x).max()
+                X, x, (r, J, e, G), phi = X_new, x_new, trial, phi_new
+                if np.all(e >= -1e-3) and (best is None or phi < best[0]):
+                    best = (phi, X, x)
+                if ratio > 0.75 and step > 0.9 * delta:
+                    delta = min(2 * delta, cap)  # no further than below the last failure
+                cap = min(1.5 * cap, largest)
+                if pred < cfg.tip_tolerance * _MM * np.sqrt(2 * max(phi, 1e-12) * len(r)):
+                    status = "converged"  # the step just taken gained next to nothing
+                    break
+            else:
+                cap = 0.7 * min(delta, np.abs(dz).max())
+                delta = 0.4 * min(delta, np.abs(dz).max())
+                if delta < 1e-5:
+                    status = "converged (no further progress)"
+                    break
+        if np.any(e < -1e-3) and best is not None:
+            _, X, x = best
+            status += ", best clear iterate"
+        return self._positions(X, x[k:]), status, iteration
+
+    @staticmethod
+    def _qp_step(J, r, linear, G, c, lower, upper, delta, rho) -> np.ndarray | None:
+        """min ½|r + J z|² + linear·z s.t. c + G z ≥ 0 (elastic for rows violated now),
+        lower ≤ z ≤ upper, |z|∞ ≤ delta; None when the QP solver fails."""
+        n = J.shape[1]
+        prog = MathematicalProgram()
+        z = prog.NewContinuousVariables(n, "z")
+        prog.AddQuadraticCost(J.T @ J + 1e-9 * np.eye(n), J.T @ r + linear, z, is_convex=True)
+        prog.AddBoundingBoxConstraint(np.maximum(lower, -delta), np.minimum(upper, delta), z)
+        ok, bad = c >= 0, c < 0
+        if np.any(ok):
+            prog.AddLinearConstraint(G[ok], -c[ok], np.full(int(ok.sum()), np.inf), z)
+        if np.any(bad):
+            m = int(bad.sum())
+            s = prog.NewContinuousVariables(m, "s")
+            prog.AddLinearCost(rho * np.ones(m), 0.0, s)
+            prog.AddBoundingBoxConstraint(0.0, np.inf, s)
+            prog.AddLinearConstraint(
+                np.hstack([G[bad], np.eye(m)]), -c[bad], np.full(m, np.inf), np.concatenate([z, s])
+            )
+        result = ClarabelSolver().Solve(prog)
+        return result.GetSolution(z) if result.is_success() else None
+
+    # ---- the InverseKinematics program (NLP solvers) ---------------------------------------
+    def _solve_nlp(self, names, targets, X0, u0, fix_wrist, bound, links, axis, backoff):
+        """Drake InverseKinematics with the NLP solvers ``names``, each start with each
+        solver in turn; returns (plant positions, solver, status)."""
+        q0 = self._positions(X0, u0)
+        fixed = q0 if fix_wrist else None
+        starts = [q0]
+        if self._has_environment and self.config.collision_free_first and not fix_wrist:
+            # a fit without the distance constraint lands next to the answer; the constrained
+            # solve then only has to push the hand out of contact
+            prog, q_vars = self._program(targets, None, links, fixed, axis, backoff)
+            first = SOLVERS[names[0]]().Solve(prog, q0)
+            q_free = self._normalized(first.GetSolution(q_vars))
+            self._plant.SetPositions(self._plant_context, q_free)
+            if first.is_success() and self._clearance(bound, links, 0.0)[1] >= 0:
+                # the unconstrained optimum is already clear of everything: it is the answer
+                result = str(first.get_solution_result()).split(".")[-1]
+                return q_free, names[0], f"{result} (the fit without distance constraints is clear)"
+            starts = [q_free, q0]
+        q, name, status = q0, names[0], "failed"
+        for q_start in starts:
+            for name in names:
+                prog, q_vars = self._program(
+                    targets, bound if self._has_environment else None, links, fixed, axis, backoff
+                )
+                solver = SOLVERS[name]()
+                options = SolverOptions()
+                if name == "IPOPT":  # bound the time a hard problem can take
+                    options.SetOption(solver.solver_id(), "max_iter", 300)
+                if name == "SNOPT":
+                    options.SetOption(solver.solver_id(), "Major iterations limit", 300)
+                guess = np.concatenate([q_start, np.zeros(prog.num_vars() - len(q_start))])
+                result = solver.Solve(prog, guess, options)
+                q = self._normalized(result.GetSolution(q_vars))
+                status = str(result.get_solution_result()).split(".")[-1]
+                x = result.GetSolution(prog.decision_variables())
+                x[: len(q)] = q  # (the solution's q comes first; its quaternion normalised)
+                ok = result.is_success() or prog.CheckSatisfied(prog.GetAllConstraints(), x, 1e-5)
+                if ok and not result.is_success():
+                    # e.g. SNOPT's "current point cannot be improved" at a point that
+                    # satisfies every constraint: a usable local solution, said so
+                    status += " (constraints satisfied)"
+                if ok:
+                    self._plant.SetPositions(self._plant_context, q)
+                    if self._is_clear(bound, links):
+                        return q, name, status
+                status = f"failed ({status})"
+        return q, name, status
 
     def _normalized(self, q: np.ndarray) -> np.ndarray:
         """``q`` with the floating base's quaternion scaled to unit norm (solvers stop with
         it a little off; the norm carries no meaning)."""
         q = np.array(q, float)
-        i = self._base.floating_positions_start()
+        i = self._q_base
         q[i : i + 4] /= np.linalg.norm(q[i : i + 4])
         return q
 
-    def _clear_start(self, X_OH: RigidTransform, q: np.ndarray) -> np.ndarray:
-        """The initial guess, backed away from the object along the palm normal (1 cm steps,
-        up to 10 cm) while it penetrates: NLP solvers recover badly from deep penetration."""
-        q0 = self.set_state(X_OH, q)
-        if not self._has_environment:
-            return q0
-        back = -(X_OH.rotation().matrix() @ np.asarray(self.spec.palm_normal_H, float))
-        for step in range(1, 11):
-            if self.min_distance() >= self.config.min_distance - 1e-3:
-                break
-            q0 = self.set_state(
-                RigidTransform(X_OH.rotation(), X_OH.translation() + 0.01 * step * back), q
-            )
-        return q0
-
-    def _program(self, targets, min_distance: float | None, fixed_q: np.ndarray | None = None):
-        """The IK program; no distance constraint when ``min_distance`` is None; with
-        ``fixed_q`` the hand base is held at its pose in it."""
+    def _program(self, targets, bound, links, fixed_q=None, axis=None, backoff=0.0):
+        """The IK program; no distance constraint when ``bound`` is None (``links``: body
+        index → a link's own bound); with ``fixed_q``
+        the hand base is held at its pose in it (or, with ``backoff`` > 0, moves along
+        ``axis`` by up to that much)."""
         ik = InverseKinematics(self._plant, self._plant_context, with_joint_limits=True)
         world = self._plant.world_frame()
         for frame, (point, weight) in targets.items():
@@ -364,15 +796,34 @@ class GraspRetargeter:
                 p_BQ=np.zeros(3),
                 C=weight * np.eye(3),
             )
-        if self._has_environment and min_distance is not None:
-            ik.AddMinimumDistanceLowerBoundConstraint(min_distance, self.config.influence_distance)
+        if bound is not None:
+            # every pair at least the lowest bound; one constraint per pair with a higher one
+            lowest = min([bound, *links.values()])
+            ik.AddMinimumDistanceLowerBoundConstraint(lowest, self.config.influence_distance)
+            inspector = self._scene_graph.model_inspector()
+            for g_hand in self._hand_geometry_ids:
+                own = links.get(self._hand_geometry_info[g_hand.get_value()][0], bound)
+                for g_env in self._environment_geometry_ids:
+                    lower = own if g_env.get_value() in self._object_geometries else bound
+                    if lower > lowest and not inspector.CollisionFiltered(g_hand, g_env):
+                        ik.AddDistanceConstraint((g_hand, g_env), lower, np.inf)
         prog, q = ik.get_mutable_prog(), ik.q()
         if fixed_q is not None:
-            i = self._base.floating_positions_start()
-            prog.AddBoundingBoxConstraint(fixed_q[i : i + 7], fixed_q[i : i + 7], q[i : i + 7])
+            i = self._q_base
+            if backoff > 0:
+                t = prog.NewContinuousVariables(1, "backoff")
+                prog.AddBoundingBoxConstraint(0.0, backoff, t)
+                prog.AddBoundingBoxConstraint(fixed_q[i : i + 4], fixed_q[i : i + 4], q[i : i + 4])
+                # p = p0 + t·axis
+                A = np.hstack([np.eye(3), -np.asarray(axis, float)[:, None]])
+                prog.AddLinearEqualityConstraint(
+                    A, fixed_q[i + 4 : i + 7], [*q[i + 4 : i + 7], t[0]]
+                )
+            else:
+                prog.AddBoundingBoxConstraint(fixed_q[i : i + 7], fixed_q[i : i + 7], q[i : i + 7])
         return prog, q
 
-    def _report(self, targets, result, feasible, solver_name, elapsed) -> RetargetResult:
+    def _report(self, targets, feasible, solver_name, status, elapsed, iterations):
         p, ctx = self._plant, self._plant_context
         errors = {}
         for finger in self.spec.fingers:
@@ -382,11 +833,6 @@ class GraspRetargeter:
         q_act = np.array(
             [p.GetJointByName(a.joint, self._hand).get_angle(ctx) for a in self.spec.actuators]
         )
-        status = str(result.get_solution_result()).split(".")[-1]
-        if feasible and not result.is_success():
-            # e.g. SNOPT's "current point cannot be improved" at a point that satisfies every
-            # constraint: a usable local solution, said so in the status
-            status += " (constraints satisfied)"
         return RetargetResult(
             hand=self.spec.name,
             success=bool(feasible),
@@ -402,4 +848,5 @@ class GraspRetargeter:
             solve_time_s=elapsed,
             reached=bool(feasible)
             and all(e <= self.config.reached_tolerance for e in errors.values()),
+            iterations=iterations,
         )

@@ -1,11 +1,22 @@
 """``RobotGrasp``: a retargeted grasp with its pre-grasp and squeeze poses, saved as JSON.
 
 Built by ``grasp_poses``: the grasp is the retargeting result; the contacts are the grasp's
-fingertips projected onto the object surface; the pre-grasp re-solves with every contact
-target moved ``pre_offset`` (5 cm) outward along the object's local surface normal and the
-squeeze with it moved ``squeeze_offset`` (1 cm) inward, the wrist held fixed at X_OH. The
-squeeze may penetrate the object by at most the inward shift. All in the object frame O, SI
-units; joint vectors keyed by ``joint_names`` / ``actuator_names``.
+fingertips projected onto the object surface.
+
+* The pre-grasp re-solves with every contact target moved ``pre_offset`` (5 cm) outward along
+  the object's local surface normal, every fingertip link at least ``pre_min_distance``
+  (4.5 cm) from the object and the rest of the hand clear of it. The wrist stays at X_OH,
+  except that it may back away along the palm normal (by up to ``pre_backoff``, each mm at a
+  price in the cost) where the joints alone cannot open the fingers that far; the grasp then
+  records that pre-grasp wrist pose (X_OH_pre). If that has no solution, the pre-grasp holds
+  the wrist and opens the fingers as far as they go.
+* The squeeze re-solves with the targets moved ``squeeze_offset`` (1 cm) inward, the wrist at
+  X_OH: the fingers' links (the spec's force links and the fingertip links) may penetrate the
+  object by at most that inward shift, the rest of the hand keeps clear of it.
+
+Each pose's diagnostics give, per finger, the signed distance its fingertip frame reached
+from the object surface, so a pose that falls short says by how much. All in the object frame
+O, SI units (diagnostics in mm); joint vectors keyed by ``joint_names`` / ``actuator_names``.
 """
 
 import dataclasses as dc
@@ -16,6 +27,10 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from omnidex_drake.retarget.retargeter import GraspRetargeter, RetargetResult
+
+# The pre-grasp keeps the fingertip links this much beyond pre_min_distance (m): the tip
+# frames lie up to about 1 mm outside their link's geometry.
+_TIP_FRAME_MARGIN = 0.002
 
 
 @dc.dataclass(kw_only=True)
@@ -28,6 +43,11 @@ class PoseDiagnostics:
     solve_time_ms: float
     fingertip_error_mm: dict[str, float]
     min_distance_mm: float
+    # Per finger: signed distance of the fingertip frame from the object surface (mm; < 0
+    # inside). Empty in files written before it was recorded.
+    fingertip_surface_distance_mm: dict[str, float] = dc.field(default_factory=dict)
+    # How far the wrist backed away from X_OH for this pose (mm).
+    wrist_backoff_mm: float = 0.0
 
 
 @dc.dataclass(kw_only=True)
@@ -38,7 +58,7 @@ class RobotGrasp:
     object: str
     joint_names: list[str]
     actuator_names: list[str]
-    X_OH: list[list[float]]  # 4×4, the hand base in the object frame
+    X_OH: list[list[float]]  # 4×4, the hand base in the object frame (grasp and squeeze)
     q_pre: list[float]
     q_grasp: list[float]
     q_squeeze: list[float]
@@ -49,10 +69,18 @@ class RobotGrasp:
     contact_points: dict[str, list[float]]
     contact_normals: dict[str, list[float]]
     diagnostics: dict[str, PoseDiagnostics]
+    # 4×4, the hand base in O for the pre-grasp pose; None: X_OH (also in files written
+    # before it was recorded).
+    X_OH_pre: list[list[float]] | None = None
 
     @property
     def X_OH_transform(self) -> RigidTransform:
         return RigidTransform(np.array(self.X_OH))
+
+    @property
+    def X_OH_pre_transform(self) -> RigidTransform:
+        """The pre-grasp wrist pose (X_OH unless the wrist had to back off)."""
+        return RigidTransform(np.array(self.X_OH if self.X_OH_pre is None else self.X_OH_pre))
 
     def save(self, path: str | Path) -> None:
         Path(path).write_text(json.dumps(dc.asdict(self), indent=2))
@@ -67,7 +95,28 @@ class RobotGrasp:
             raise ValueError(f"{path}: not a RobotGrasp file ({e})") from e
 
 
-def _diagnostics(r: RetargetResult) -> PoseDiagnostics:
+def fingertip_surface_distances(rt: GraspRetargeter, r: RetargetResult) -> dict[str, float]:
+    """Per finger, the signed distance (m) of the fingertip frame from the object surface at
+    the pose of ``r`` (< 0: inside)."""
+    rt.set_state(r.X_OH, r.q_actuated)
+    tips = rt.frame_positions([f.tip_frame for f in rt.spec.fingers])
+    return {f.name: rt.surface_point(p)[0] for f, p in zip(rt.spec.fingers, tips, strict=True)}
+
+
+def _tip_links(rt: GraspRetargeter) -> list[str]:
+    """The links that carry the fingertip frames."""
+    return [rt.plant.GetFrameByName(f.tip_frame).body().name() for f in rt.spec.fingers]
+
+
+def _finger_links(rt: GraspRetargeter) -> list[str]:
+    """Every finger's links that touch what it grasps: its force links and fingertip link."""
+    links = [link for f in rt.spec.fingers for link in f.force_links] + _tip_links(rt)
+    return list(dict.fromkeys(links))
+
+
+def _diagnostics(
+    r: RetargetResult, tip_distance_m: dict[str, float], backoff_m: float = 0.0
+) -> PoseDiagnostics:
     return PoseDiagnostics(
         solver=r.solver,
         status=r.status,
@@ -75,6 +124,8 @@ def _diagnostics(r: RetargetResult) -> PoseDiagnostics:
         solve_time_ms=r.solve_time_s * 1000,
         fingertip_error_mm={k: v * 1000 for k, v in r.fingertip_error_m.items()},
         min_distance_mm=r.min_distance_m * 1000,
+        fingertip_surface_distance_mm={k: v * 1000 for k, v in tip_distance_m.items()},
+        wrist_backoff_mm=backoff_m * 1000,
     )
 
 
@@ -85,10 +136,15 @@ def grasp_poses(
     object_name: str,
     pre_offset: float = 0.05,
     squeeze_offset: float = 0.01,
+    pre_min_distance: float = 0.045,
+    pre_backoff: float = 0.06,
 ) -> RobotGrasp:
-    """The pre-grasp and squeeze poses around a solved grasp (module docstring)."""
+    """The pre-grasp and squeeze poses around a solved grasp (module docstring); a
+    ``pre_backoff`` of 0 keeps the pre-grasp wrist at X_OH whatever the fingertips reach."""
     if not (pre_offset > 0 and squeeze_offset > 0):
         raise ValueError("pre_offset and squeeze_offset must be positive")
+    if not (0 <= pre_min_distance <= pre_offset and pre_backoff >= 0):
+        raise ValueError("0 <= pre_min_distance <= pre_offset and pre_backoff >= 0 required")
     spec = rt.spec
     rt.set_state(grasp.X_OH, grasp.q_actuated)
     tips = [f.tip_frame for f in spec.fingers]
@@ -102,15 +158,26 @@ def grasp_poses(
             f.tip_frame: (contacts[f.name] + offset * normals[f.name], 1.0) for f in spec.fingers
         }
 
+    held = dict(X_OH_init=grasp.X_OH, q_init=grasp.q_actuated, fix_wrist=True)
+    # every fingertip link at least pre_min_distance out (plus a margin for the tip frames),
+    # the rest of the hand clear; the wrist backs away along the palm normal, at a price,
+    # where the joints alone cannot open that far
+    far = {link: pre_min_distance + _TIP_FRAME_MARGIN for link in _tip_links(rt)}
     pre = rt.solve(
-        targets=shifted(pre_offset), X_OH_init=grasp.X_OH, q_init=grasp.q_actuated, fix_wrist=True
+        targets=shifted(pre_offset),
+        min_distance=0.0,
+        link_min_distance=far,
+        wrist_backoff=pre_backoff,
+        **held,
     )
+    if not pre.success:  # out of reach: the wrist held, as far as the fingers open
+        pre = rt.solve(targets=shifted(pre_offset), min_distance=0.0, **held)
+    d_pre = fingertip_surface_distances(rt, pre)
+    backoff = float(np.linalg.norm(pre.X_OH.translation() - grasp.X_OH.translation()))
+    # the fingers press in by up to the inward shift; the palm keeps clear
+    pressing = {link: -squeeze_offset for link in _finger_links(rt)}
     squeeze = rt.solve(
-        targets=shifted(-squeeze_offset),
-        X_OH_init=grasp.X_OH,
-        q_init=grasp.q_actuated,
-        fix_wrist=True,
-        min_distance=-squeeze_offset,
+        targets=shifted(-squeeze_offset), min_distance=0.0, link_min_distance=pressing, **held
     )
     return RobotGrasp(
         hand=spec.name,
@@ -118,6 +185,7 @@ def grasp_poses(
         joint_names=grasp.joint_names,
         actuator_names=grasp.actuator_names,
         X_OH=grasp.X_OH.GetAsMatrix4().tolist(),
+        X_OH_pre=pre.X_OH.GetAsMatrix4().tolist() if backoff > 1e-9 else None,
         q_pre=pre.q.tolist(),
         q_grasp=grasp.q.tolist(),
         q_squeeze=squeeze.q.tolist(),
@@ -127,8 +195,8 @@ def grasp_poses(
         contact_points={k: v.tolist() for k, v in contacts.items()},
         contact_normals={k: v.tolist() for k, v in normals.items()},
         diagnostics={
-            "pre": _diagnostics(pre),
-            "grasp": _diagnostics(grasp),
-            "squeeze": _diagnostics(squeeze),
+            "pre": _diagnostics(pre, d_pre, backoff if backoff > 1e-9 else 0.0),
+            "grasp": _diagnostics(grasp, fingertip_surface_distances(rt, grasp)),
+            "squeeze": _diagnostics(squeeze, fingertip_surface_distances(rt, squeeze)),
         },
     )
