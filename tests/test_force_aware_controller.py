@@ -13,7 +13,7 @@ Q_SQ = np.array([1.0, 0.9, -1.2])
 LOWER, UPPER = np.array([0.0, 0.0, -1.5]), np.array([1.5, 1.5, 0.0])
 
 
-def make(force_feedback=True, close_time=1.0, hold_at="measured"):
+def make(force_feedback=True, close_time=1.0, hold_at="measured", lock_dwell=0.0):
     c = ForceAwareHandController(
         q_initial=np.array([0.2, 0.2, -0.1]),
         q_pre=Q_PRE,
@@ -26,6 +26,7 @@ def make(force_feedback=True, close_time=1.0, hold_at="measured"):
         update_period=0.01,
         force_feedback=force_feedback,
         hold_at=hold_at,
+        lock_dwell=lock_dwell,
     )
     sim = Simulator(c)
     ctx = sim.get_mutable_context()
@@ -173,3 +174,19 @@ def test_hold_at_command_keeps_the_last_command():
     assert after[2] < before[2]  # the other finger keeps closing
     with pytest.raises(ValueError, match="hold_at"):
         make(hold_at="somewhere")
+
+
+def test_a_force_spike_shorter_than_the_dwell_does_not_lock():
+    c, sim, ctx = make(lock_dwell=0.05)
+    set_inputs(c, ctx, phase=Phase.CLOSE)
+    sim.AdvanceTo(0.2)
+    set_inputs(c, ctx, f=[5.0, 0.0])  # an impact spike: 3 updates above the target
+    sim.AdvanceTo(0.23)
+    set_inputs(c, ctx, f=[0.5, 0.0])
+    sim.AdvanceTo(0.3)
+    assert out(c, ctx, "locked") == pytest.approx([0.0, 0.0])
+    set_inputs(c, ctx, f=[5.0, 0.0])  # a steady force: locks after 5 updates
+    sim.AdvanceTo(0.34)
+    assert out(c, ctx, "locked") == pytest.approx([0.0, 0.0])
+    sim.AdvanceTo(0.36)
+    assert out(c, ctx, "locked") == pytest.approx([1.0, 0.0])

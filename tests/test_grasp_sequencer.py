@@ -164,3 +164,12 @@ def test_bad_segments_are_refused():
         GraspSequencer(
             q_arm_initial=np.zeros(3), segments=SEGMENTS, num_fingers=2, update_period=0.01
         )
+
+
+def test_forces_falling_well_below_their_lift_level_are_a_drop():
+    r = Rig()
+    r.run_until(Phase.CLOSE, 2.1)
+    r.set(f=[20.0, 20.0], locked=[1.0, 1.0])
+    r.run_until(Phase.LIFT, r.ctx.get_time() + 0.3)
+    r.set(f=[2.0, 1.0])  # far above drop_force, but 7.5 % of the 40 N at the lift's start
+    r.run_until(Phase.FAILED_DROPPED, r.ctx.get_time() + 0.3)

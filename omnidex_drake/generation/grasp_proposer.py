@@ -92,14 +92,12 @@ class HumanGraspProposer:
         )
         return keypoints_from_angles(angles)
 
-    def _finger_clearance(self, k_O: np.ndarray, finger: str, part: str | None) -> float:
-        """Smallest surface distance of the finger's skin (MCP to tip; thumb: IP to tip)."""
-        idx = list(FINGER_KEYPOINTS[finger])
-        if finger == "thumb":
-            # the thumb's distal phalanx: its base (thenar) may rest on the object, as in a
-            # human power grasp
-            idx = idx[2:]
-        samples = _sample_finger(k_O[idx])
+    def _finger_clearance(
+        self, k_O: np.ndarray, finger: str, part: str | None, *, first: int = 0
+    ) -> float:
+        """Smallest surface distance of the finger's skin from its keypoint ``first`` (0: the
+        MCP, or the thumb's CMC) to the tip."""
+        samples = _sample_finger(k_O[list(FINGER_KEYPOINTS[finger])[first:]])
         d = self.geometry.signed_distances(samples, part=part)
         return float(d.min() - self.config.finger_radius)
 
@@ -213,7 +211,11 @@ class HumanGraspProposer:
         for a in self.config.thumb_abductions:
             for s in self.config.thumb_curls:
                 k = in_O(self._hand({**curl, "thumb": s}, a))
-                if abs(self._finger_clearance(k, "thumb", part)) <= self.config.touch_tolerance:
+                # touching with the distal phalanx, nothing of the thumb from its MCP on
+                # inside the object (its base, the thenar, may rest on it)
+                tol = self.config.touch_tolerance
+                distal = self._finger_clearance(k, "thumb", part, first=2)
+                if abs(distal) <= tol and self._finger_clearance(k, "thumb", part, first=1) >= -tol:
                     miss = np.linalg.norm(k[4] - antipode)
                     if best is None or miss < best[0]:
                         best = (miss, a, float(s))

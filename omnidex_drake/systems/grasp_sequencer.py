@@ -13,8 +13,9 @@ phase) and holds the end of the last one otherwise. Transitions and failures:
 - CLOSE ends once every finger is locked, or when the closing has run its course and
   ``settle_time`` passed; if then no finger force reaches ``contact_force`` → FAILED_NO_CONTACT
   (the hand opens, the arm holds); ``close_timeout`` bounds the phase;
-- in LIFT and HOLD, a total finger force below ``drop_force`` for ``drop_time`` → FAILED_DROPPED
-  (the hand opens, the arm holds).
+- in LIFT and HOLD, a total finger force below ``drop_force``, or below ``drop_fraction`` of
+  the total at the start of the lift, for ``drop_time`` → FAILED_DROPPED (the hand opens, the
+  arm holds).
 
 It reads only controller-side signals (measured arm joints, finger forces, the hand
 controller's locks and progress), never simulation ground truth, so it runs on hardware too.
@@ -52,8 +53,10 @@ class SequencerConfig:
     close_timeout: float = 6.0
     # A finger force above this (N) counts as contact.
     contact_force: float = 0.2
-    # Total finger force (N) below which, for drop_time (s), the object counts as dropped.
+    # The object counts as dropped when the total finger force stays, for drop_time (s), below
+    # drop_force (N) or below drop_fraction of the total when the lift began.
     drop_force: float = 0.2
+    drop_fraction: float = 0.2
     drop_time: float = 0.15
     # Time the lifted object is held (s); DESIGN.md: hold 2 s.
     hold_time: float = 2.0
@@ -80,7 +83,8 @@ class GraspSequencer(LeafSystem):
     ``Phase`` value (1-vector). ``segments`` maps "approach", "advance" and "lift" to joint
     trajectories timed from 0; ``None`` means no feasible plan (FAILED_IK). Discrete state:
     [phase, phase start time, a time mark (CLOSE: closing complete; LIFT/HOLD: start of low
-    force; −1 = none), arm hold position (na)], updated every
+    force; −1 = none), total finger force at the start of the lift, arm hold position (na)],
+    updated every
     ``update_period`` s; ``arm_position`` is a function of that state and time.
     """
 
@@ -117,7 +121,9 @@ class GraspSequencer(LeafSystem):
         self._locked = self.DeclareVectorInputPort("locked", num_fingers)
         self._progress = self.DeclareVectorInputPort("progress", 1)
         start = Phase.MOVE_TO_PREGRASP if self._segments is not None else Phase.FAILED_IK
-        self._state = self.DeclareDiscreteState(np.concatenate([[float(start), 0.0, -1.0], q0]))
+        self._state = self.DeclareDiscreteState(
+            np.concatenate([[float(start), 0.0, -1.0, 0.0], q0])
+        )
         self.DeclarePeriodicDiscreteUpdateEvent(update_period, 0.0, self._update)
         self.DeclareVectorOutputPort(
             "arm_position", na, self._calc_arm_position, {self.xd_ticket(), self.time_ticket()}
@@ -141,7 +147,8 @@ class GraspSequencer(LeafSystem):
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         cfg, t = self._config, context.get_time()
         x = context.get_discrete_state(self._state).value()
-        phase, t0, t_low, q_hold = Phase(int(round(x[0]))), x[1], float(x[2]), x[3:].copy()
+        phase, t0, t_low, f_lift = Phase(int(round(x[0]))), x[1], float(x[2]), float(x[3])
+        q_hold = x[4:].copy()
         t_phase = t - t0
         new = phase
         if phase in SEGMENT_OF_PHASE and self._segments is not None:
@@ -174,7 +181,8 @@ class GraspSequencer(LeafSystem):
         elif phase is Phase.HOLD and t_phase >= cfg.hold_time:
             new = Phase.DONE
         if phase in (Phase.LIFT, Phase.HOLD) and new is phase:
-            if np.sum(self._force.Eval(context)) < cfg.drop_force:
+            total = float(np.sum(self._force.Eval(context)))
+            if total < max(cfg.drop_force, cfg.drop_fraction * f_lift):
                 t_low = t if t_low < 0 else t_low
                 if t - t_low >= cfg.drop_time:
                     new = Phase.FAILED_DROPPED
@@ -183,14 +191,16 @@ class GraspSequencer(LeafSystem):
                 t_low = -1.0
         if new is not phase:
             t0, t_low = t, -1.0
+            if new is Phase.LIFT:
+                f_lift = float(np.sum(self._force.Eval(context)))
         discrete_state.set_value(
-            int(self._state), np.concatenate([[float(new), t0, t_low], q_hold])
+            int(self._state), np.concatenate([[float(new), t0, t_low, f_lift], q_hold])
         )
 
     def _calc_arm_position(self, context: Context, output: BasicVector) -> None:
         x = context.get_discrete_state(self._state).value()
         phase = Phase(int(round(x[0])))
-        output.SetFromVector(self._arm_command(phase, context.get_time() - x[1], x[3:]))
+        output.SetFromVector(self._arm_command(phase, context.get_time() - x[1], x[4:]))
 
     def _calc_phase(self, context: Context, output: BasicVector) -> None:
         output.SetFromVector([context.get_discrete_state(self._state).value()[0]])
