@@ -1,0 +1,53 @@
+"""The offline human-grasp source: fingers closed onto the surface, thumb opposed, valid hands."""
+
+import numpy as np
+import pytest
+
+from omnidex_drake.generation.grasp_proposer import HumanGraspProposer, ProposerConfig
+from omnidex_drake.human import TIP_KEYPOINTS
+from omnidex_drake.objects.geometry import ObjectGeometry
+
+
+@pytest.fixture(scope="module")
+def bottle_grasp():
+    geometry = ObjectGeometry(object_name="bottle")
+    proposer = HumanGraspProposer(geometry=geometry)
+    return geometry, proposer.propose(approach_O=(0.0, 1.0, 0.0), up_O=(0.0, 0.0, 1.0))
+
+
+def test_every_finger_touches_and_nothing_is_deep_inside(bottle_grasp):
+    geometry, p = bottle_grasp
+    assert all(p.touching.values()), p.touching
+    cfg = ProposerConfig()
+    k = p.hand.keypoints
+    skin = geometry.signed_distances(k[list(TIP_KEYPOINTS)]) - cfg.finger_radius
+    assert np.all(np.abs(skin) < 0.012), skin  # fingertips on the surface
+    # no keypoint from the MCPs on is more than a few mm inside the object's skin
+    assert np.all(geometry.signed_distances(k[2:]) - cfg.finger_radius > -0.006)
+    assert p.hand.frame == "object" and p.hand.handedness == "right"
+
+
+def test_the_thumb_opposes_the_fingers(bottle_grasp):
+    _, p = bottle_grasp
+    k = p.hand.keypoints
+    lo_hi = np.array([0.0, 0.0])  # the bottle's axis at the origin of O
+    fingers = k[[8, 12, 16, 20], :2].mean(axis=0) - lo_hi
+    thumb = k[4, :2] - lo_hi
+    assert fingers @ thumb < 0  # on opposite sides of the bottle's axis
+
+
+def test_the_hand_stays_off_the_table(bottle_grasp):
+    _, p = bottle_grasp
+    cfg = ProposerConfig()
+    assert p.hand.keypoints[:, 2].min() - cfg.finger_radius >= cfg.support_clearance - 2e-3
+
+
+def test_bad_directions_are_refused(bottle_grasp):
+    geometry, _ = bottle_grasp
+    proposer = HumanGraspProposer(geometry=geometry)
+    with pytest.raises(ValueError, match="nonzero 3-vector"):
+        proposer.propose(approach_O=(0.0, 0.0, 0.0))
+    with pytest.raises(ValueError, match="parallel"):
+        proposer.propose(approach_O=(0.0, 0.0, -1.0), up_O=(0.0, 0.0, 1.0))
+    with pytest.raises(ValueError, match="misses"):
+        proposer.propose(approach_O=(0.0, 1.0, 0.0), target_O=(0.5, 0.0, 0.05))
