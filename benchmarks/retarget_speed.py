@@ -1,44 +1,34 @@
 """Benchmark: retargeting speed and accuracy per hand.
 
-(a) trajectory mode over a 300-frame human hand sequence made with the project skeleton
-    (closing and opening with 2 mm keypoint noise, seeded), wrist fixed;
+(a) trajectory mode over the shipped 600-frame human hand sequence (benchmarks/data, made by
+    make_human_sequence.py: power grasps, independent fingers, spreading, pinches, 2 mm
+    keypoint noise), wrist fixed;
 (b) single grasps with collision constraints: for each of several catalogue objects, the
     fingertip targets of a half-closed side grasp moved onto the object's surface (+2 mm),
     solved from a start 2 cm back (GraspRetargeter: the trust-region SQP by default, or
     --solver SNOPT|IPOPT for the InverseKinematics program alone).
 Prints median / p95 solve time, mean fingertip error and, for (b), the worst penetration
 (measured), the solved count, the median SQP iterations and how many grasps a fallback solved.
-Usage: .venv/bin/python benchmarks/retarget_speed.py [--frames 300] [--only-grasps]
+Usage: .venv/bin/python benchmarks/retarget_speed.py [--frames 600] [--only-grasps]
        [--solver SQP|SNOPT|IPOPT]
 """
 
 import argparse
 import platform
+from pathlib import Path
 
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
 from omnidex_drake.hands import available_hands
-from omnidex_drake.human import FingerAngles, keypoints_from_angles
+from omnidex_drake.human import load_hands
 from omnidex_drake.retarget import GraspRetargeter, RetargetConfig
 from omnidex_drake.retarget.trajectory import TrajectoryRetargeter
 
+# The 600-frame teleoperation-like sequence (benchmarks/make_human_sequence.py).
+SEQUENCE = Path(__file__).resolve().parent / "data" / "human_sequence.npz"
+
 OBJECTS = ("can", "bottle", "cracker_box", "mug")
-
-
-def human_sequence(frames: int):
-    rng = np.random.default_rng(0)
-    seq = []
-    for t in range(frames):
-        c = 0.5 - 0.5 * np.cos(2 * np.pi * t / 120)
-        a = {
-            f: FingerAngles(flexion=(0.9 * c, 1.1 * c, 0.6 * c))
-            for f in ("index", "middle", "ring", "pinky")
-        }
-        a["thumb"] = FingerAngles(flexion=(0.4 * c, 0.5 * c, 0.4 * c))
-        h = keypoints_from_angles(a)
-        seq.append(type(h)(keypoints=h.keypoints + rng.normal(0, 0.002, (21, 3))))
-    return seq
 
 
 def side_grasp_targets(rt: GraspRetargeter, height: float):
@@ -65,7 +55,7 @@ def side_grasp_targets(rt: GraspRetargeter, height: float):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--frames", type=int, default=300)
+    parser.add_argument("--frames", type=int, default=600, help="(a): frames of the sequence")
     parser.add_argument("--only-grasps", action="store_true", help="skip part (a)")
     parser.add_argument("--solver", default="SQP", help="(b): SQP, SNOPT or IPOPT")
     args = parser.parse_args()
@@ -76,8 +66,8 @@ def main() -> None:
 
 
 def trajectories(frames: int) -> None:
-    seq = human_sequence(frames)
-    print(f"(a) trajectory, {frames} frames")
+    seq = load_hands(SEQUENCE)[:frames]
+    print(f"(a) trajectory, {len(seq)} frames of {SEQUENCE.name}")
     print(f"{'hand':>8} {'median ms':>10} {'p95 ms':>8} {'mean tip error mm':>18}")
     for hand in available_hands():
         res = TrajectoryRetargeter(hand=hand).retarget(seq)
