@@ -29,7 +29,6 @@ origin (its frame sits on its support surface) and the table top at z = 0 under 
 import dataclasses as dc
 import math
 import time
-from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import SceneGraph
@@ -50,6 +49,7 @@ from pydrake.systems.framework import DiagramBuilder
 from omnidex_drake.hands import HandSpec, load_hand_spec
 from omnidex_drake.human import HumanHand
 from omnidex_drake.objects import load_object_spec
+from omnidex_drake.objects.geometry import mesh_sdf
 from omnidex_drake.paths import make_parser
 from omnidex_drake.retarget.copy_init import copy_init
 from omnidex_drake.station.sim_station import TABLE_MODEL, hand_joint_limits
@@ -169,23 +169,6 @@ def _exp_so3(w: np.ndarray) -> np.ndarray:
     return np.eye(3) + np.sin(theta) / theta * K + (1 - np.cos(theta)) / theta**2 * (K @ K)
 
 
-def _mesh_sdf(path: str) -> str:
-    """An SDF model of a user's mesh (its frame = O) for collision: Drake uses the mesh's
-    convex hull for distance queries (a non-convex mesh should be decomposed first)."""
-    mesh = Path(path).expanduser().resolve()
-    if not mesh.is_file():
-        raise FileNotFoundError(f"mesh {path!r} does not exist")
-    if mesh.suffix.lower() not in (".obj", ".vtk", ".gltf", ".glb"):
-        raise ValueError(f"mesh {path!r}: Drake reads .obj, .vtk, .gltf or .glb meshes")
-    return f"""<?xml version="1.0"?>
-<sdf version="1.7" xmlns:drake="http://drake.mit.edu">
-  <model name="user_mesh"><link name="body">
-    <collision name="hull"><geometry><mesh><uri>file://{mesh}</uri><drake:declare_convex/>
-    </mesh></geometry></collision>
-  </link></model>
-</sdf>"""
-
-
 class GraspRetargeter:
     """Fits one robot hand to human keypoints given in an object's frame.
 
@@ -212,7 +195,7 @@ class GraspRetargeter:
         if object_name is not None and object_mesh is not None:
             raise ValueError("give an object name or a mesh, not both")
         if object_mesh is not None:
-            (self._object,) = parser.AddModelsFromString(_mesh_sdf(object_mesh), "sdf")
+            (self._object,) = parser.AddModelsFromString(mesh_sdf(object_mesh), "sdf")
             plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("body", self._object))
         if object_name is not None:
             object_spec = load_object_spec(object_name)
