@@ -2,8 +2,9 @@
 
     omnidex diagram [--scenario FILE] [--hand NAME] [--arm NAME] --out DIR   (station, execution)
     omnidex sim     [--scenario FILE] [--hand NAME] [--arm NAME] [--duration S] --out DIR
-    omnidex grasp   --grasp ROBOT_GRASP.json (--scenario FILE | --hand NAME --object NAME)
-                    [--object-pose X Y YAW_DEG] [--no-force] [--disturbance] --out DIR
+    omnidex grasp   --grasp ROBOT_GRASP.json (--scenario FILE | [--hand NAME]
+                    [--object NAME | --mesh PATH --mass KG]) [--object-pose X Y YAW_DEG]
+                    [--no-force] [--disturbance] --out DIR
     omnidex list
 
 Without ``--scenario`` the embedded default scenario is used (Gen3 7-DoF + Inspire over a soup
@@ -68,6 +69,7 @@ def diagram(
         target_forces,
     )
     from omnidex_drake.evaluation.station_grasp import station_grasp
+    from omnidex_drake.objects import load_object_spec
     from omnidex_drake.planning import PlanningPlant
     from omnidex_drake.station import make_station
     from omnidex_drake.station.diagram_picture import write_diagram_picture
@@ -84,7 +86,13 @@ def diagram(
             grasp=g,
             segments=None,
             q_arm_initial=PlanningPlant(scenario=s).default_arm_q,
-            forces=target_forces(grasp=g, config=config),
+            forces=target_forces(
+                grasp=g,
+                config=config,
+                object_spec=load_object_spec(
+                    next(o.model for o in s.objects if o.instance_name == s.target_instance)
+                ),
+            ),
             config=config,
         )
         for path in write_diagram_picture(execution.diagram, out_dir=out, stem="grasp_execution"):
@@ -253,6 +261,14 @@ def grasp(
     object_name: Annotated[
         str | None, typer.Option("--object", help="Catalogue object to grasp (see: omnidex list).")
     ] = None,
+    mesh: Annotated[
+        Path | None,
+        typer.Option(
+            help="Your own object mesh (metres) instead: decomposed into convex pieces (CoACD) "
+            "and rested on the table."
+        ),
+    ] = None,
+    mass: Annotated[float | None, typer.Option(help="--mesh: the object's mass (kg).")] = None,
     object_pose: Annotated[
         tuple[float, float, float] | None,
         typer.Option(
@@ -279,7 +295,23 @@ def grasp(
 
     robot_grasp = RobotGrasp.load(grasp_file)
     s = _scenario(scenario, hand or (None if scenario else robot_grasp.hand), None)
-    if object_name is not None or scenario is None:
+    if mesh is not None:
+        from omnidex_drake.objects.user_mesh import make_user_object
+
+        if object_name is not None:
+            raise ScenarioError("give --object or --mesh, not both")
+        if mass is None:
+            raise ScenarioError("--mesh needs --mass KG")
+        user = make_user_object(
+            mesh=mesh, mass_kg=mass, out_dir=out / "object", name=robot_grasp.object
+        )
+        console.print(
+            f"{mesh}: {user.num_pieces} convex pieces, re-centred by p_OM = "
+            f"{[round(v, 4) for v in user.p_OM]} m -> {user.spec_path}"
+        )
+        s.objects = [ObjectConfig(model=str(user.spec_path), place_at_grasp_center=True)]
+        s.target_object = ""
+    elif object_name is not None or scenario is None:
         name = object_name or robot_grasp.object
         if name not in available_objects():
             raise ScenarioError(

@@ -34,7 +34,7 @@ def models_dir() -> Path:
 
 
 def resolve_uri(uri: str) -> Path:
-    """Maps a ``package://omnidex/...`` URI (or a plain path) to a file on disk.
+    """Maps a ``package://omnidex/...`` or ``file://`` URI (or a plain path) to a file on disk.
 
     Raises:
         FileNotFoundError: if the file does not exist.
@@ -48,6 +48,8 @@ def resolve_uri(uri: str) -> Path:
             f"model URI {uri!r} names a package other than {PACKAGE_NAME!r}; only the "
             "project's own models can be resolved offline"
         )
+    elif uri.startswith("file://"):
+        path = Path(uri[len("file://") :])
     else:
         path = Path(uri).expanduser()
     if not path.is_file():

@@ -44,7 +44,7 @@ from rich.progress import Progress
 from omnidex_drake.evaluation.outcome import SLIP_LIMIT_M, DisturbanceResult, GraspOutcome
 from omnidex_drake.generation import TargetForceConfig, physics_target_force
 from omnidex_drake.hands import load_hand_spec
-from omnidex_drake.objects import load_object_spec
+from omnidex_drake.objects import ObjectSpec, load_object_spec
 from omnidex_drake.planning import PlanningConfig, PlanningError, PlanningPlant, plan_grasp_motion
 from omnidex_drake.retarget.robot_grasp import RobotGrasp
 from omnidex_drake.station import Scenario, hand_joint_limits, make_station, station_plant
@@ -166,8 +166,11 @@ def episode_scenario(
     return s, target
 
 
-def target_forces(*, grasp: RobotGrasp, config: GraspRunConfig) -> dict[str, float]:
-    """F_target per finger: the config's override, else the physics default for the object."""
+def target_forces(
+    *, grasp: RobotGrasp, config: GraspRunConfig, object_spec: ObjectSpec | None = None
+) -> dict[str, float]:
+    """F_target per finger: the config's override, else the physics default for the object
+    (``object_spec``; default: the catalogue entry the grasp names)."""
     spec = load_hand_spec(grasp.hand)
     fingers = spec.finger_names
     unknown = set(config.target_force_N) - set(fingers)
@@ -176,7 +179,7 @@ def target_forces(*, grasp: RobotGrasp, config: GraspRunConfig) -> dict[str, flo
             f"target_force_N names unknown fingers {sorted(unknown)}; "
             f"the {spec.name} hand's fingers are {fingers}"
         )
-    obj = load_object_spec(grasp.object)
+    obj = object_spec or load_object_spec(grasp.object)
     ceiling = {
         f: min((a.default_force_limit for a in spec.actuators if a.finger == f), default=np.inf)
         for f in fingers
@@ -241,14 +244,14 @@ def run_grasp(
     config = config or GraspRunConfig()
     scenario.validate()
     _check_grasp(grasp, scenario)
-    if grasp.object != load_object_spec(_target_model(scenario)).name:
+    obj_spec = load_object_spec(_target_model(scenario))
+    if grasp.object != obj_spec.name:
         raise GraspInputError(
             f"the grasp is of a {grasp.object!r} but the scenario's target object is a "
-            f"{_target_model(scenario)!r}"
+            f"{obj_spec.name!r}"
         )
-    forces = target_forces(grasp=grasp, config=config)
+    forces = target_forces(grasp=grasp, config=config, object_spec=obj_spec)
     spec = load_hand_spec(scenario.hand.model)
-    obj_spec = load_object_spec(grasp.object)
     s, X_WO = episode_scenario(
         scenario=scenario,
         grasp=grasp,
@@ -501,7 +504,7 @@ def _simulate(
     seq_context = sequencer.GetMyContextFromRoot(context)
     plant_context = plant.GetMyContextFromRoot(context)
     hand_body = plant.GetBodyByName(spec.base_link, hand)
-    obj_body = plant.GetBodyByName(load_object_spec(grasp.object).body, obj)
+    obj_body = plant.GetBodyByName(load_object_spec(_target_model(scenario)).body, obj)
 
     def poses():
         return (

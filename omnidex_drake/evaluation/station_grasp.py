@@ -62,7 +62,7 @@ def station_grasp(scenario: Scenario) -> RobotGrasp:
     )
     return RobotGrasp(
         hand=spec.name,
-        object=obj.model,
+        object=load_object_spec(obj.model).name,
         joint_names=names,
         actuator_names=spec.actuator_names,
         X_OH=X_WO.inverse().multiply(X_WH).GetAsMatrix4().tolist(),

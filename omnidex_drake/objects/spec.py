@@ -29,8 +29,9 @@ CATEGORIES = (
     "cylinder",
     "shaft",
     "fragile",
+    "user",
 )
-"""Object categories of the paper's semantic-grasping tasks."""
+"""Object categories of the paper's semantic-grasping tasks ("user": a user's own mesh)."""
 
 
 @dc.dataclass(kw_only=True)
@@ -121,11 +122,18 @@ def _load_spec_file(path: str) -> ObjectSpec:
 
 
 def load_object_spec(name: str) -> ObjectSpec:
-    """Loads the catalogue entry ``name`` (see ``available_objects()``).
+    """Loads the catalogue entry ``name`` (see ``available_objects()``), or the spec file at
+    the path ``name`` (``….yaml``, e.g. a user's mesh made by ``objects.user_mesh``).
 
     Raises:
         ValueError: for an unknown object name (the message lists the known ones).
+        FileNotFoundError: for a spec path that does not exist.
     """
+    if name.endswith(".yaml"):
+        path = Path(name).expanduser()
+        if not path.is_file():
+            raise FileNotFoundError(f"object spec file {name!r} does not exist")
+        return _load_spec_file(str(path.resolve()))
     known = available_objects()
     if name not in known:
         raise ValueError(f"unknown object {name!r}; known objects: {known}")

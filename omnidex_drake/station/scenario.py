@@ -132,7 +132,8 @@ class HandConfig:
 class ObjectConfig:
     """One free object from the catalogue."""
 
-    # One of available_objects().
+    # One of available_objects(), or the path of an object spec file (.yaml), e.g. a user's
+    # mesh made by omnidex_drake.objects.user_mesh.make_user_object.
     model: str = "can"
     # Model instance name (unique in the scenario); empty = the model name.
     name: str = ""
@@ -146,7 +147,7 @@ class ObjectConfig:
 
     @property
     def instance_name(self) -> str:
-        return self.name or self.model
+        return self.name or (Path(self.model).stem if self.model.endswith(".yaml") else self.model)
 
 
 @dc.dataclass(kw_only=True)
@@ -270,9 +271,10 @@ def _validate(s: Scenario) -> None:
         )
     names = [s.arm.name, s.hand.name, "adapter"] + (["table"] if s.table.enabled else [])
     for i, o in enumerate(s.objects):
-        if o.model not in objects:
+        if o.model not in objects and not o.model.endswith(".yaml"):
             raise ScenarioError(
-                f"objects[{i}].model: unknown object {o.model!r}; allowed values: {objects}"
+                f"objects[{i}].model: unknown object {o.model!r}; allowed values: {objects} "
+                "or the path of an object spec (.yaml)"
             )
         try:
             load_object_spec(o.model)
