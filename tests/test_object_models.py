@@ -100,7 +100,8 @@ def lowest_z(shape, X_BG: RigidTransform) -> float:
 def test_catalogue_has_the_expected_objects_and_covers_all_categories():
     assert set(OBJECTS) == EXPECTED_OBJECTS
     categories = {load_object_spec(n).category for n in OBJECTS}
-    assert categories == set(CATEGORIES), set(CATEGORIES) - categories
+    # every paper category is in the catalogue; "user" is for a user's own meshes only
+    assert categories == set(CATEGORIES) - {"user"}, set(CATEGORIES) - categories
 
 
 def test_unknown_object_raises_listing_known_names():
