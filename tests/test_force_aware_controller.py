@@ -190,3 +190,37 @@ def test_a_force_spike_shorter_than_the_dwell_does_not_lock():
     assert out(c, ctx, "locked") == pytest.approx([0.0, 0.0])
     sim.AdvanceTo(0.36)
     assert out(c, ctx, "locked") == pytest.approx([1.0, 0.0])
+
+
+def test_closing_passes_through_the_grasp_pose_at_constant_speed():
+    q_grasp = np.array([0.5, 0.5, -0.6])
+    c = ForceAwareHandController(
+        q_initial=Q_PRE,
+        q_pre=Q_PRE,
+        q_squeeze=Q_SQ,
+        lower=LOWER,
+        upper=UPPER,
+        target_force=np.array([2.0, 3.0]),
+        actuator_finger=[0, 0, 1],
+        close_time=1.0,
+        update_period=0.01,
+        q_grasp=q_grasp,
+    )
+    # the largest way: pre -> grasp 0.6 rad, grasp -> squeeze 0.6 rad: q_grasp at s = 0.5
+    assert c._reference(0.5) == pytest.approx(q_grasp)
+    assert c._reference(1.0) == pytest.approx(Q_SQ)
+    assert c._reference(0.25) == pytest.approx(0.5 * (Q_PRE + q_grasp))
+    # q_grasp = q_pre (no way to go before contact): the straight line, same speed
+    c2 = ForceAwareHandController(
+        q_initial=Q_PRE,
+        q_pre=Q_PRE,
+        q_squeeze=Q_SQ,
+        lower=LOWER,
+        upper=UPPER,
+        target_force=np.array([2.0, 3.0]),
+        actuator_finger=[0, 0, 1],
+        close_time=1.0,
+        update_period=0.01,
+        q_grasp=Q_PRE,
+    )
+    assert c2._reference(0.5) == pytest.approx(Q_PRE + 0.5 * (Q_SQ - Q_PRE))

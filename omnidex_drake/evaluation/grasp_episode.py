@@ -75,6 +75,9 @@ class GraspRunConfig:
     hold_at: str = "command"
     # How long a finger's force must stay at or above F_target before it locks (s).
     lock_dwell: float = 0.02
+    # Close through the grasp pose q_grasp (all fingers touch together) rather than straight
+    # from q_pre to q_squeeze.
+    through_grasp: bool = True
     # Time the fingers take from q_pre to q_squeeze (s).
     close_time: float = 1.2
     # Rate of the sequencer and the hand controller (s).
@@ -96,6 +99,10 @@ class GraspRunConfig:
     # Keep the scenario's cameras rendering during the execution (nothing reads them; they
     # cost 0.15-0.2 s per RGB-D frame on a 2-core CPU).
     cameras: bool = False
+    # The arm stops this far (m) short of the grasp pose, back along the palm normal, so that
+    # the open hand does not brush the object while the arm tracks the advance; the fingers
+    # close the gap (the squeeze pose lies 1 cm beyond the grasp).
+    standoff: float = 0.0
     # For a symmetric object (ObjectSpec.symmetry), how many rotations of the grasp about the
     # object's axis may be planned, the most natural reach first, until one is feasible.
     symmetry_candidates: int = 12
@@ -266,6 +273,7 @@ def run_grasp(
         planning.plant.CreateDefaultContext(),
         planning.plant.GetBodyByName(planning.arm_spec.base_link, planning.arm),
     ).translation()
+    hand_spec_ = load_hand_spec(scenario.hand.model)
     for X_WH in symmetric_grasp_poses(
         X_WO=X_WO,
         X_OH=grasp.X_OH_transform,
@@ -273,6 +281,10 @@ def run_grasp(
         p_WR=p_WR,
         count=config.symmetry_candidates,
     ):
+        # stop short of the grasp by the standoff, back along the palm normal: the open hand
+        # must not brush the object while the arm tracks the advance
+        n_W = X_WH.rotation().multiply(np.asarray(hand_spec_.palm_normal_H, float))
+        X_WH = RigidTransform(X_WH.rotation(), X_WH.translation() - config.standoff * n_W)
         try:
             motion = plan_grasp_motion(
                 plant=planning,
@@ -298,6 +310,7 @@ def run_grasp(
         target_force_N=forces,
         fragility_limit_N=obj_spec.fragility_limit_N,
         planning_time_s=planning_time,
+        advance_min_distance_m=None if motion is None else motion.advance_min_distance,
     )
     if motion is None:  # no motion at all
         outcome = GraspOutcome(
@@ -427,6 +440,7 @@ def build_execution_diagram(
             force_feedback=config.force_feedback,
             hold_at=config.hold_at,
             lock_dwell=config.lock_dwell,
+            q_grasp=np.asarray(grasp.actuators_grasp, float) if config.through_grasp else None,
         ),
     )
     sequencer = builder.AddNamedSystem(

@@ -62,6 +62,9 @@ class GraspOutcome:
     wall_time_s: float
     real_time_factor: float
     planning_time_s: float
+    # Smallest hand–environment distance along the advance before the grasp (m; negative: the
+    # open hand brushes the object); None without a plan.
+    advance_min_distance_m: float | None = None
     disturbance: list[DisturbanceResult] = dc.field(default_factory=list)
     files: dict[str, str] = dc.field(default_factory=dict)
 

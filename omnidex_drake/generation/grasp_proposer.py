@@ -20,7 +20,13 @@ import dataclasses as dc
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-from omnidex_drake.human import FINGER_KEYPOINTS, FingerAngles, HumanHand, keypoints_from_angles
+from omnidex_drake.human import (
+    DEFAULT_SKELETON,
+    FINGER_KEYPOINTS,
+    FingerAngles,
+    HumanHand,
+    keypoints_from_angles,
+)
 from omnidex_drake.objects.geometry import ObjectGeometry
 
 LONG_FINGERS = ("index", "middle", "ring", "pinky")
@@ -30,6 +36,10 @@ LONG_FINGERS = ("index", "middle", "ring", "pinky")
 class ProposerConfig:
     """How the offline source shapes a grasp."""
 
+    # Size of the proposing hand relative to the project skeleton's adult hand: a robot hand's
+    # HandSpec.finger_scale proposes grasps its fingers can reach (the palm and finger
+    # thicknesses below scale with it).
+    hand_scale: float = 1.0
     # Gap between the palm's skin and the object surface along the approach (m).
     palm_gap: float = 0.005
     # Half-thickness of the palm and of a finger around its keypoints (the keypoints are joint
@@ -81,6 +91,7 @@ class HumanGraspProposer:
     def __init__(self, *, geometry: ObjectGeometry, config: ProposerConfig | None = None):
         self.geometry = geometry
         self.config = config or ProposerConfig()
+        self._skeleton = DEFAULT_SKELETON.scaled(self.config.hand_scale)
 
     def _hand(self, curl: dict[str, float], abduction: float) -> HumanHand:
         c = self.config
@@ -90,7 +101,7 @@ class HumanGraspProposer:
         angles["thumb"] = FingerAngles(
             flexion=tuple(curl["thumb"] * v for v in c.thumb_curl), abduction=abduction
         )
-        return keypoints_from_angles(angles)
+        return keypoints_from_angles(angles, skeleton=self._skeleton)
 
     def _finger_clearance(
         self, k_O: np.ndarray, finger: str, part: str | None, *, first: int = 0
@@ -99,7 +110,7 @@ class HumanGraspProposer:
         MCP, or the thumb's CMC) to the tip."""
         samples = _sample_finger(k_O[list(FINGER_KEYPOINTS[finger])[first:]])
         d = self.geometry.signed_distances(samples, part=part)
-        return float(d.min() - self.config.finger_radius)
+        return float(d.min() - self.config.finger_radius * self.config.hand_scale)
 
     def propose(
         self,
@@ -184,7 +195,7 @@ class HumanGraspProposer:
         flat = self._hand({f: 0.0 for f in ("thumb", *LONG_FINGERS)}, 0.0)
         k_M = flat.X_FM.inverse().multiply(flat.keypoints.T).T
         palm_M = k_M[[0, 5, 9, 13, 17]].mean(axis=0)
-        standoff = self.config.palm_gap + self.config.palm_half_thickness
+        standoff = self.config.palm_gap + self.config.palm_half_thickness * self.config.hand_scale
         X_OM = RigidTransform(R_OM, hit - standoff * d - R_OM.multiply(palm_M))
 
         def in_O(h: HumanHand) -> np.ndarray:

@@ -67,6 +67,13 @@ class PlanningConfig:
     # held to min_distance; the path between them only has to stay clear).
     path_min_distance: float = 0.0
 
+    # Overlap (m) the open hand may have with the environment along the advance before its
+    # last waypoint (the grasp, where it may touch) before the plan is refused; the deepest
+    # overlap is reported in GraspMotion.advance_min_distance either way. (The station grasp
+    # of the bottle brushes its cap by up to 7 mm and lifts it; a retargeted grasp whose thumb
+    # swept 6.9 mm into the body tipped it over: depth alone does not tell them apart.)
+    advance_penetration_tolerance: float = 0.01
+
     def validate(self) -> None:
         """Raises ValueError naming every field with a value out of range."""
         problems = []

@@ -80,6 +80,9 @@ class GraspMotion:
     approach: MotionSegment
     advance: MotionSegment
     lift: MotionSegment
+    # Smallest signed distance (m) between the open hand and the environment along the advance
+    # before its last waypoint (negative: the hand brushes into the object).
+    advance_min_distance: float = float("inf")
 
     @property
     def segments(self) -> list[MotionSegment]:
@@ -277,6 +280,18 @@ def plan_grasp_motion(
         q_hand=hand,
         config=config,
     )
+    # the open hand sweeps toward the target: it may touch it only at the end of the advance
+    advance_min_distance = np.inf
+    for k, q in enumerate(advance_q[:-1]):
+        d, first, second = plant.closest_pair(q_arm=q, q_hand=hand, exclude_target=False)
+        advance_min_distance = min(advance_min_distance, d)
+        if d < -config.advance_penetration_tolerance:
+            raise PlanningError(
+                "advance",
+                f"the open hand would push into the object: {first} and {second} overlap by "
+                f"{-d * 1000:.1f} mm at waypoint {k} of {len(advance_q) - 1}; open the "
+                "pre-grasp hand further or approach along another direction",
+            )
     advance = MotionSegment(
         name="advance",
         waypoints=advance_q,
@@ -313,4 +328,5 @@ def plan_grasp_motion(
         approach=approach,
         advance=advance,
         lift=lift,
+        advance_min_distance=float(advance_min_distance),
     )

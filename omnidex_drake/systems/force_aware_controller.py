@@ -2,7 +2,10 @@
 finger where its measured force reaches its target (paper Sec. III-D, Eq. 3).
 
 In the CLOSE mode (see ``grasp_phase.hand_mode``) a closing progress s rises from 0 to 1 at
-``1 / close_time`` per second and every actuator's reference is q_pre + s·(q_squeeze − q_pre).
+``1 / close_time`` per second and every actuator's reference is q_pre + s·(q_squeeze − q_pre),
+or, given the grasp pose q_grasp, piecewise linear through it (every finger reaches its
+contact at the same moment, as the pre-grasp → grasp → squeeze poses are meant), at the
+progress that keeps the closing speed the same.
 Per finger, once ``force_measured`` has stayed ≥ F_target for ``lock_dwell`` (an impact spike
 does not count), the finger locks: its actuators' current positions, clamped to the
 q_pre–q_squeeze segment, become its held target for the rest of the grasp.
@@ -68,6 +71,7 @@ class ForceAwareHandController(LeafSystem):
         force_feedback: bool = True,
         hold_at: str = "command",
         lock_dwell: float = 0.02,
+        q_grasp: np.ndarray | None = None,
     ):
         super().__init__()
         if hold_at not in ("command", "measured"):
@@ -100,6 +104,21 @@ class ForceAwareHandController(LeafSystem):
         self._q_initial, self._q_pre, self._q_sq = clamp(q_initial), clamp(q_pre), clamp(q_squeeze)
         self._seg_lo = np.minimum(self._q_pre, self._q_sq)
         self._seg_hi = np.maximum(self._q_pre, self._q_sq)
+        # the reference passes through q_grasp (where every finger should just touch), so the
+        # fingers arrive together instead of one pushing the object before the others
+        self._q_grasp = None
+        if q_grasp is not None:
+            q_grasp = np.asarray(q_grasp, float)
+            if q_grasp.shape != (n,) or not np.all(np.isfinite(q_grasp)):
+                raise ValueError(
+                    f"ForceAwareHandController: q_grasp must be {n} finite numbers, got {q_grasp}"
+                )
+            self._q_grasp = np.clip(q_grasp, self._seg_lo, self._seg_hi)
+            # the progress at which the reference passes q_grasp: in proportion to the way
+            # there, so the closing speed stays the same
+            first = np.max(np.abs(self._q_grasp - self._q_pre))
+            second = np.max(np.abs(self._q_sq - self._q_grasp))
+            self._s_grasp = first / (first + second) if first + second > 0 else 0.0
         self._target, self._finger, self._nf, self._n = target_force, finger, nf, n
         self._rate = update_period / close_time
         if not lock_dwell >= 0:
@@ -162,13 +181,23 @@ class ForceAwareHandController(LeafSystem):
                     held[m] = current[m]  # paper Eq. 3: the current position becomes the target
                     locked[f] = True
             s = min(1.0, s + self._rate)
-            cmd = self._q_pre + s * (self._q_sq - self._q_pre)
+            cmd = self._reference(s)
             is_locked = np.where(self._finger >= 0, locked[np.maximum(self._finger, 0)], False)
             cmd = np.where(is_locked, held, cmd)
         # never past q_squeeze, never outside the limits (q_pre, q_squeeze are clamped)
         cmd = np.clip(cmd, self._seg_lo, self._seg_hi) if mode is HandMode.CLOSE else cmd
         x = np.concatenate([[s, float(mode)], locked.astype(float), held, cmd, above])
         discrete_state.set_value(int(self._state), x)
+
+    def _reference(self, s: float) -> np.ndarray:
+        """The closing reference at progress s: linear q_pre → q_squeeze, or piecewise linear
+        through q_grasp when it is given."""
+        if self._q_grasp is None or self._s_grasp <= 0.0 or self._s_grasp >= 1.0:
+            return self._q_pre + s * (self._q_sq - self._q_pre)
+        g = self._s_grasp
+        if s <= g:
+            return self._q_pre + (s / g) * (self._q_grasp - self._q_pre)
+        return self._q_grasp + ((s - g) / (1.0 - g)) * (self._q_sq - self._q_grasp)
 
     def _calc_position(self, context: Context, output: BasicVector) -> None:
         output.SetFromVector(self._split(context.get_discrete_state(self._state).value())[4])
