@@ -354,3 +354,24 @@ def test_a_file_that_is_not_a_grasp_is_refused(tmp_path):
     (tmp_path / "x.json").write_text('{"hand": "inspire"}')
     with pytest.raises(ValueError, match="not a RobotGrasp file"):
         RobotGrasp.load(tmp_path / "x.json")
+
+
+@pytest.mark.parametrize("hand", HANDS)
+def test_grasps_keep_the_table_clearance_the_arm_planner_needs(hand):
+    """Fingertip targets lowered to 2 mm above the table: the hand stops at the configured
+    table clearance (5 mm, the planner's) instead of resting on the table."""
+    rt = GraspRetargeter(hand=hand, object_name="can", table=True)
+    targets, X0, q_open = _around_the_can(rt, 0.0329 + 0.002)
+    low = min(p[2] for p, _ in targets.values())
+    lowered = {f: (p - [0.0, 0.0, low - 0.002], w) for f, (p, w) in targets.items()}
+    result = rt.solve(targets=lowered, X_OH_init=X0, q_init=q_open)
+    clearance = rt.config.table_clearance
+    assert clearance == pytest.approx(0.005)
+    rt.set_state(result.X_OH, result.q_actuated)
+    inspector = rt._query().inspector()
+    table = [
+        p.distance
+        for p in rt._query().ComputeSignedDistancePairwiseClosestPoints(0.05)
+        if "table" in inspector.GetName(p.id_A) + inspector.GetName(p.id_B)
+    ]
+    assert table and min(table) >= clearance - rt.config.distance_tolerance, min(table)

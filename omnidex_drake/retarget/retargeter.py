@@ -83,6 +83,10 @@ class RetargetConfig:
     fallback_solver: str = "SNOPT"
     # Lower bound on the signed distance between hand geometry and the object / table (m).
     min_distance: float = 0.0
+    # Lower bound on the signed distance between the hand and the table (m), at least
+    # min_distance: the arm planner keeps the robot 5 mm from the table
+    # (planning.PlanningConfig.min_distance), so a grasp that touches the table is unreachable.
+    table_clearance: float = 0.005
     # Geometry pairs closer than their bound + this are constrained (m).
     influence_distance: float = 0.02
     # Scale on the spec weights of the correspondences that are not fingertips.
@@ -118,6 +122,8 @@ class RetargetConfig:
             raise ValueError("max_iterations >= 1, trust_region > 0 and penalty > 0 required")
         if not (self.margin >= 0 and self.tip_tolerance >= 0):
             raise ValueError("margin and tip_tolerance must be >= 0")
+        if not np.isfinite(self.table_clearance):
+            raise ValueError("table_clearance must be finite")
 
 
 @dc.dataclass(kw_only=True)
@@ -370,18 +376,23 @@ class GraspRetargeter:
         bound) or ``bound``, against the table ``bound``) at the current state (m), over the
         pairs within their bound + ``reach`` (+inf if none)."""
         d, excess = np.inf, np.inf
+        table = self._table_bound(bound)
         for pair in self._query().ComputeSignedDistancePairwiseClosestPoints(
-            reach + max([bound, *link_bounds.values()])
+            reach + max([table, *link_bounds.values()])
         ):
             a = self._hand_geometry_info.get(pair.id_A.get_value())
             b = self._hand_geometry_info.get(pair.id_B.get_value())
             if (a is None) != (b is None):
                 other = pair.id_B if a else pair.id_A
                 own = other.get_value() in self._object_geometries  # link bounds: object only
-                e = pair.distance - (link_bounds.get((a or b)[0], bound) if own else bound)
+                e = pair.distance - (link_bounds.get((a or b)[0], bound) if own else table)
                 if e <= reach:
                     d, excess = min(d, pair.distance), min(excess, e)
         return float(d), float(excess)
+
+    def _table_bound(self, bound: float) -> float:
+        """The distance bound against the table: at least the configured table clearance."""
+        return max(bound, self.config.table_clearance)
 
     def link_bounds(self, bounds: dict[str, float]) -> dict[int, float]:
         """Hand link name → distance bound, as body index → bound (names checked)."""
@@ -560,8 +571,9 @@ class GraspRetargeter:
         if self._has_environment:
             reach = self.config.influence_distance
             info = self._hand_geometry_info
+            table = self._table_bound(prob.bound)
             for pair in self._query().ComputeSignedDistancePairwiseClosestPoints(
-                max([prob.bound, *prob.link_bounds.values()]) + reach
+                max([table, *prob.link_bounds.values()]) + reach
             ):
                 a, b = info.get(pair.id_A.get_value()), info.get(pair.id_B.get_value())
                 if (a is None) == (b is None):
@@ -571,7 +583,7 @@ class GraspRetargeter:
                 if (pair.id_B if a else pair.id_A).get_value() in self._object_geometries:
                     e = pair.distance - prob.link_bounds.get(body, prob.bound)
                 else:
-                    e = pair.distance - prob.bound
+                    e = pair.distance - table
                 if e > reach:
                     continue
                 # the hand's witness point in its geometry frame, and the direction in which
@@ -787,7 +799,11 @@ class GraspRetargeter:
             for g_hand in self._hand_geometry_ids:
                 own = links.get(self._hand_geometry_info[g_hand.get_value()][0], bound)
                 for g_env in self._environment_geometry_ids:
-                    lower = own if g_env.get_value() in self._object_geometries else bound
+                    lower = (
+                        own
+                        if g_env.get_value() in self._object_geometries
+                        else self._table_bound(bound)
+                    )
                     if lower > lowest and not inspector.CollisionFiltered(g_hand, g_env):
                         ik.AddDistanceConstraint((g_hand, g_env), lower, np.inf)
         prog, q = ik.get_mutable_prog(), ik.q()
