@@ -88,10 +88,8 @@ def export_hand(hand: str, sequence: Path, frames: int | None, out: Path) -> Non
     humans = load_hands(sequence)[:frames]
     rt = TrajectoryRetargeter(hand=hand)
     plant, spec = rt._plant, rt.spec
-    # targets_H and rt._frames are both in the retargeter's body-grouped row order; its weights
-    # in that order are the squares of every third entry of _sqrt_w (rt._weights keeps the
-    # spec's order).
-    weights = rt._sqrt_w[::3] ** 2
+    # targets_H, rt._frames and rt._weights are all in the retargeter's body-grouped row order
+    weights = np.asarray(rt._weights, float)
     targets = np.stack([rt.targets_H(h) for h in humans])
     q0 = rt._u.copy()
     results = rt.retarget(humans)

@@ -13,8 +13,9 @@ Q_SQ = np.array([1.0, 0.9, -1.2])
 LOWER, UPPER = np.array([0.0, 0.0, -1.5]), np.array([1.5, 1.5, 0.0])
 
 
-def make(force_feedback=True, close_time=1.0, hold_at="measured", lock_dwell=0.0):
-    c = ForceAwareHandController(
+def controller(**overrides) -> ForceAwareHandController:
+    """The test controller; ``overrides`` replace its arguments."""
+    kw = dict(
         q_initial=np.array([0.2, 0.2, -0.1]),
         q_pre=Q_PRE,
         q_squeeze=Q_SQ,
@@ -22,8 +23,15 @@ def make(force_feedback=True, close_time=1.0, hold_at="measured", lock_dwell=0.0
         upper=UPPER,
         target_force=np.array([2.0, 3.0]),
         actuator_finger=[0, 0, 1],
-        close_time=close_time,
+        close_time=1.0,
         update_period=0.01,
+    )
+    return ForceAwareHandController(**{**kw, **overrides})
+
+
+def make(force_feedback=True, close_time=1.0, hold_at="measured", lock_dwell=0.0):
+    c = controller(
+        close_time=close_time,
         force_feedback=force_feedback,
         hold_at=hold_at,
         lock_dwell=lock_dwell,
@@ -134,25 +142,14 @@ def test_release_after_a_failure_opens_and_timeout_freezes():
 
 
 def test_bad_parameters_are_refused():
-    kw = dict(
-        q_initial=np.zeros(3),
-        q_pre=Q_PRE,
-        q_squeeze=Q_SQ,
-        lower=LOWER,
-        upper=UPPER,
-        target_force=np.array([2.0, 3.0]),
-        actuator_finger=[0, 0, 1],
-        close_time=1.0,
-        update_period=0.01,
-    )
     with pytest.raises(ValueError, match="q_squeeze has NaN"):
-        ForceAwareHandController(**{**kw, "q_squeeze": np.array([1.0, np.nan, 0.0])})
+        controller(q_squeeze=np.array([1.0, np.nan, 0.0]))
     with pytest.raises(ValueError, match="target_force must be positive"):
-        ForceAwareHandController(**{**kw, "target_force": np.array([2.0, -1.0])})
+        controller(target_force=np.array([2.0, -1.0]))
     with pytest.raises(ValueError, match="one per actuator"):
-        ForceAwareHandController(**{**kw, "q_pre": np.zeros(2)})
+        controller(q_pre=np.zeros(2))
     with pytest.raises(ValueError, match="out of range"):
-        ForceAwareHandController(**{**kw, "actuator_finger": [0, 0, 2]})
+        controller(actuator_finger=[0, 0, 2])
 
 
 def test_nan_force_is_an_error():
@@ -194,33 +191,11 @@ def test_a_force_spike_shorter_than_the_dwell_does_not_lock():
 
 def test_closing_passes_through_the_grasp_pose_at_constant_speed():
     q_grasp = np.array([0.5, 0.5, -0.6])
-    c = ForceAwareHandController(
-        q_initial=Q_PRE,
-        q_pre=Q_PRE,
-        q_squeeze=Q_SQ,
-        lower=LOWER,
-        upper=UPPER,
-        target_force=np.array([2.0, 3.0]),
-        actuator_finger=[0, 0, 1],
-        close_time=1.0,
-        update_period=0.01,
-        q_grasp=q_grasp,
-    )
+    c = controller(q_initial=Q_PRE, q_grasp=q_grasp)
     # the largest way: pre -> grasp 0.6 rad, grasp -> squeeze 0.6 rad: q_grasp at s = 0.5
     assert c._reference(0.5) == pytest.approx(q_grasp)
     assert c._reference(1.0) == pytest.approx(Q_SQ)
     assert c._reference(0.25) == pytest.approx(0.5 * (Q_PRE + q_grasp))
     # q_grasp = q_pre (no way to go before contact): the straight line, same speed
-    c2 = ForceAwareHandController(
-        q_initial=Q_PRE,
-        q_pre=Q_PRE,
-        q_squeeze=Q_SQ,
-        lower=LOWER,
-        upper=UPPER,
-        target_force=np.array([2.0, 3.0]),
-        actuator_finger=[0, 0, 1],
-        close_time=1.0,
-        update_period=0.01,
-        q_grasp=Q_PRE,
-    )
+    c2 = controller(q_initial=Q_PRE, q_grasp=Q_PRE)
     assert c2._reference(0.5) == pytest.approx(Q_PRE + 0.5 * (Q_SQ - Q_PRE))

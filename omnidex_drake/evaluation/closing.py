@@ -207,15 +207,16 @@ def run_hand_closing(
 def _write_outputs(
     *, out_dir, summary, station, diagram, meshcat, force_log, q_log, cmd_log, hand_spec
 ) -> None:
-    from omnidex_drake.evaluation.plots import plot_finger_forces, plot_joint_tracking
+    from omnidex_drake.evaluation.plots import (
+        plot_finger_forces,
+        plot_joint_tracking,
+        write_recording,
+    )
 
     out_dir.mkdir(parents=True, exist_ok=True)
     files = summary.files
     if meshcat is not None:
-        meshcat.StopRecording()
-        meshcat.PublishRecording()
-        (out_dir / "recording.html").write_text(meshcat.StaticHtml())
-        files["recording"] = "recording.html"
+        files["recording"] = write_recording(meshcat, out_dir).name
     for path in write_diagram_picture(station, out_dir=out_dir, stem="station"):
         files[f"station_{path.suffix[1:]}"] = path.name
     for path in write_diagram_picture(diagram, out_dir=out_dir, stem="hand_closing"):

@@ -273,7 +273,6 @@ def run_grasp(
         planning.plant.CreateDefaultContext(),
         planning.plant.GetBodyByName(planning.arm_spec.base_link, planning.arm),
     ).translation()
-    hand_spec_ = load_hand_spec(scenario.hand.model)
     for X_WH in symmetric_grasp_poses(
         X_WO=X_WO,
         X_OH=grasp.X_OH_transform,
@@ -283,7 +282,7 @@ def run_grasp(
     ):
         # stop short of the grasp by the standoff, back along the palm normal: the open hand
         # must not brush the object while the arm tracks the advance
-        n_W = X_WH.rotation().multiply(np.asarray(hand_spec_.palm_normal_H, float))
+        n_W = X_WH.rotation().multiply(np.asarray(spec.palm_normal_H, float))
         X_WH = RigidTransform(X_WH.rotation(), X_WH.translation() - config.standoff * n_W)
         try:
             motion = plan_grasp_motion(
@@ -340,6 +339,7 @@ def run_grasp(
     return _simulate(
         scenario=s,
         grasp=grasp,
+        obj_spec=obj_spec,
         motion=motion,
         forces=forces,
         config=config,
@@ -422,8 +422,6 @@ def build_execution_diagram(
     hand = plant.GetModelInstanceByName(h)
     lower, upper = hand_joint_limits(plant, hand, spec)
     fingers = spec.finger_names
-    finger_index = {f: i for i, f in enumerate(fingers)}
-    actuator_finger = [finger_index.get(x.finger, -1) for x in spec.actuators]
     q_pre = np.asarray(grasp.actuators_pre, float)
     controller = builder.AddNamedSystem(
         "hand_controller",
@@ -434,7 +432,7 @@ def build_execution_diagram(
             lower=lower,
             upper=upper,
             target_force=np.array([forces[f] for f in fingers]),
-            actuator_finger=actuator_finger,
+            actuator_finger=spec.actuator_finger_indices(),
             close_time=config.close_time,
             update_period=config.control_period,
             force_feedback=config.force_feedback,
@@ -490,7 +488,7 @@ def build_execution_diagram(
 
 
 def _simulate(
-    *, scenario, grasp, motion, forces, config, base, out_dir, meshcat, progress, monitor
+    *, scenario, grasp, obj_spec, motion, forces, config, base, out_dir, meshcat, progress, monitor
 ):
     spec = load_hand_spec(scenario.hand.model)
     h = scenario.hand.name
@@ -518,7 +516,7 @@ def _simulate(
     seq_context = sequencer.GetMyContextFromRoot(context)
     plant_context = plant.GetMyContextFromRoot(context)
     hand_body = plant.GetBodyByName(spec.base_link, hand)
-    obj_body = plant.GetBodyByName(load_object_spec(_target_model(scenario)).body, obj)
+    obj_body = plant.GetBodyByName(obj_spec.body, obj)
 
     def poses():
         return (
@@ -562,7 +560,6 @@ def _simulate(
                 object_at_phase[phase.name] = _rounded(X_WO.translation())
                 palm_at_phase[phase.name] = _rounded(X_WH.inverse().multiply(X_WO.translation()))
                 if phase is Phase.LIFT:
-                    X_WH, X_WO = poses()
                     p_HO_lift = X_WH.inverse().multiply(X_WO.translation())
             if phase.terminal and t_end == horizon:
                 t_end = context.get_time() + (0.0 if phase is Phase.DONE else config.failure_tail)
@@ -673,15 +670,16 @@ def _disturb(simulator, station, plant, plant_context, obj_body, poses, config):
 
 
 def _write_outputs(*, out_dir, outcome, diagram, meshcat, force_log, q_log, cmd_log, spec):
-    from omnidex_drake.evaluation.plots import plot_finger_forces, plot_joint_tracking
+    from omnidex_drake.evaluation.plots import (
+        plot_finger_forces,
+        plot_joint_tracking,
+        write_recording,
+    )
 
     out_dir.mkdir(parents=True, exist_ok=True)
     files = outcome.files
     if meshcat is not None:
-        meshcat.StopRecording()
-        meshcat.PublishRecording()
-        (out_dir / "recording.html").write_text(meshcat.StaticHtml())
-        files["recording"] = "recording.html"
+        files["recording"] = write_recording(meshcat, out_dir).name
     for path in write_diagram_picture(diagram, out_dir=out_dir, stem="grasp_execution"):
         files[f"diagram_{path.suffix[1:]}"] = path.name
     mode = "force-aware" if outcome.force_feedback else "without force feedback"

@@ -1,4 +1,5 @@
-"""Plots a controls engineer looks at first: per-finger force and joint tracking over time."""
+"""What a controls engineer looks at first: per-finger force and joint tracking over time, and
+the Meshcat replay."""
 
 from pathlib import Path
 
@@ -76,4 +77,14 @@ def plot_joint_tracking(
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+    return path
+
+
+def write_recording(meshcat, out_dir: Path) -> Path:
+    """Stops ``meshcat``'s recording and writes it as ``out_dir/recording.html``, a
+    self-contained replay."""
+    meshcat.StopRecording()
+    meshcat.PublishRecording()
+    path = Path(out_dir) / "recording.html"
+    path.write_text(meshcat.StaticHtml())
     return path

@@ -45,12 +45,7 @@ def station_grasp(scenario: Scenario) -> RobotGrasp:
     u_sq = np.where(fingerless, u_pre, closed_hand_position(spec, lo, hi))
 
     def full(u):
-        q = np.zeros(len(names))
-        for a, v in zip(spec.actuators, u, strict=True):
-            q[names.index(a.joint)] = v
-        for c in spec.couplers:
-            q[names.index(c.follower)] = c.ratio * q[names.index(c.leader)] + c.offset
-        return q.tolist()
+        return spec.joint_positions(u, names).tolist()
 
     d = PoseDiagnostics(
         solver="none",

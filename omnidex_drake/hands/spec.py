@@ -218,6 +218,18 @@ class HandSpec:
         """For each actuator, the index of its finger in ``fingers`` (-1: no finger)."""
         return [self.finger_names.index(a.finger) if a.finger else -1 for a in self.actuators]
 
+    def joint_positions(self, q_actuated, joint_names: list[str]) -> np.ndarray:
+        """The hand's joint vector (in ``joint_names`` order) for the actuator positions: each
+        actuator's joint takes its value, each coupler follower ratio · leader + offset, every
+        other joint 0."""
+        q = np.zeros(len(joint_names))
+        index = {n: i for i, n in enumerate(joint_names)}
+        for a, v in zip(self.actuators, np.asarray(q_actuated, float), strict=True):
+            q[index[a.joint]] = v
+        for c in self.couplers:
+            q[index[c.follower]] = c.ratio * q[index[c.leader]] + c.offset
+        return q
+
     def validate(self) -> None:
         """Checks the spec's internal consistency; raises ValueError naming the problem."""
         problems = []

@@ -116,7 +116,6 @@ class TrajectoryRetargeter:
                 self._frames.append(plant.GetFrameByName(k.frame, self._hand))
                 self._weights.append(k.weight * scale)
                 self._keypoints.append(k.keypoint)
-        self._sqrt_w = np.sqrt(np.repeat(self._weights, 3))
         # each correspondence keypoint's finger base (MCP; thumb CMC), about which it is scaled
         base_of = {k: FINGER_KEYPOINTS[f][0] for f in FINGERS for k in FINGER_KEYPOINTS[f]}
         base_of[0] = 0
@@ -130,7 +129,8 @@ class TrajectoryRetargeter:
         order = [n for rows in groups.values() for n in rows]
         self._frames = [self._frames[n] for n in order]
         self._keypoints, self._bases = self._keypoints[order], self._bases[order]
-        self._sqrt_w = np.sqrt(np.repeat(np.asarray(self._weights)[order], 3))
+        self._weights = [self._weights[n] for n in order]
+        self._sqrt_w = np.sqrt(np.repeat(self._weights, 3))
         self._tip_rows = {f: order.index(n) for f, n in self._tip_rows.items()}
         self._groups = [
             (
