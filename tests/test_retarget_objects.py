@@ -62,7 +62,7 @@ def test_object_set_pre_grasps_open_every_fingertip_4_5_cm(hand):
         assert squeeze.success and squeeze.min_distance_mm >= -10.5, (name, squeeze.status)
         if min(pre.fingertip_surface_distance_mm.values()) < 45.0:
             short.append((name, pre.fingertip_surface_distance_mm))
-        assert pre.wrist_backoff_mm <= 60.0 + 1e-6
+        assert pre.wrist_backoff_mm <= 100.0 + 1e-6
         for key in ("q_pre", "q_squeeze"):
             _check_limits_and_couplers(rt, joint_names=G.joint_names, q=getattr(G, key))
     assert not short, short

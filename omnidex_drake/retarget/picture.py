@@ -38,8 +38,10 @@ def render_grasp(
     human: HumanHand | None = None,
     width: int = 640,
     height: int = 480,
+    view_offset=(0.22, -0.28, 0.2),
 ) -> Path:
-    """Renders the hand at X_OH with the given joint angles (and the object) to a PNG."""
+    """Renders the hand at X_OH with the given joint angles (and the object) to a PNG, seen
+    from ``view_offset`` (m, in O) off the middle of the hand and the object."""
     spec = load_hand_spec(hand)
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step=0.0)
@@ -65,7 +67,7 @@ def render_grasp(
     scene_graph.AddRenderer("vtk", MakeRenderEngineVtk(RenderEngineVtkParams()))
     target = np.zeros(3) if object_name is not None else X_OH.translation()
     center = X_OH.translation() + np.array([0.0, 0.0, 0.05])
-    eye = 0.5 * (center + target) + np.array([0.22, -0.28, 0.2])
+    eye = 0.5 * (center + target) + np.asarray(view_offset, float)
     config = CameraConfig(width=width, height=height, renderer_name="vtk")
     config.focal = CameraConfig.FovDegrees(y=50.0)
     color, depth = config.MakeCameras()

@@ -17,7 +17,10 @@ Gauss-Newton Hessian of the fingertip cost: at each iterate the plant's C++ kine
 residuals and their Jacobians, SceneGraph gives every hand-object/table geometry pair within
 ``influence_distance`` with its witness points, each pair becomes one linearised distance
 constraint, and the quadratic program (with the joint limits and the trust region as bounds) is
-a Drake ``MathematicalProgram`` solved by Clarabel; steps are accepted on an L1 merit function. It
+a Drake ``MathematicalProgram`` solved by Clarabel; steps are accepted on an L1 merit function
+whose penalty grows tenfold whenever a step would leave a violation in place (a steering rule:
+the fit never trades a penetration for fingertip cost), and a held wrist that may back off
+starts backed off all the way when its start violates a bound. It
 converges in a few tens of iterations where a quasi-Newton NLP solver needs hundreds of
 evaluations. The Drake ``InverseKinematics`` program of the same problem (SNOPT, IPOPT or NLopt,
 with ``AddMinimumDistanceLowerBoundConstraint`` or per-pair distance constraints) is the
@@ -70,6 +73,9 @@ _LARGEST_REGION = 3.0
 # A held wrist that may back off pays for it, in mm² of fingertip cost per mm: it backs off
 # only while that buys the fingertips more (and as the distance bounds need).
 _BACKOFF_PRICE = 50.0
+# The SQP raises the L1 penalty tenfold at a time, up to this multiple of
+# RetargetConfig.penalty, while its steps leave a constraint violation in place.
+_PENALTY_GROWTH = 1000.0
 
 
 @dc.dataclass(kw_only=True)
@@ -363,6 +369,19 @@ class GraspRetargeter:
         n = np.asarray(best.grad_W, float)
         return float(best.distance), np.asarray(p_O, float) - best.distance * n, n
 
+    def link_distances(self, reach: float = 0.2) -> dict[str, float]:
+        """Hand link name → its smallest signed distance to the object at the current state
+        (m), for the links within ``reach`` of it."""
+        out: dict[str, float] = {}
+        for pair in self._query().ComputeSignedDistancePairwiseClosestPoints(reach):
+            a = self._hand_geometry_info.get(pair.id_A.get_value())
+            b = self._hand_geometry_info.get(pair.id_B.get_value())
+            other = pair.id_B if a else pair.id_A
+            if (a is None) != (b is None) and other.get_value() in self._object_geometries:
+                name = self._plant.get_body(BodyIndex((a or b)[0])).name()
+                out[name] = min(out.get(name, np.inf), float(pair.distance))
+        return out
+
     def min_distance(self) -> float:
         """The smallest signed distance between the hand and anything else at the current
         state (m); +inf when nothing is within 10 cm."""
@@ -495,6 +514,25 @@ class GraspRetargeter:
         elapsed = time.perf_counter() - start
         return self._report(targets, feasible, name, status, elapsed, iterations)
 
+    def result_at(
+        self,
+        *,
+        X_OH: RigidTransform,
+        q_actuated: np.ndarray,
+        targets: dict[str, tuple[np.ndarray, float]],
+        like: RetargetResult,
+        min_distance: float | None = None,
+        link_min_distance: dict[str, float] | None = None,
+    ) -> RetargetResult:
+        """The result of ``like``'s problem (solver, status and time kept) at another state:
+        fingertip errors against ``targets``, success = every distance bound holds there."""
+        bound = self.config.min_distance if min_distance is None else float(min_distance)
+        self.set_state(X_OH, np.clip(q_actuated, self._u_lower, self._u_upper))
+        clear = like.success and self._is_clear(bound, self.link_bounds(link_min_distance or {}))
+        return self._report(
+            targets, clear, like.solver, like.status, like.solve_time_s, like.iterations
+        )
+
     def _is_clear(self, bound: float, links: dict[int, float]) -> bool:
         """Every distance bound holds at the current state, within the tolerance."""
         tolerance = self.config.distance_tolerance
@@ -618,6 +656,7 @@ class GraspRetargeter:
         prob = self._problem(targets, fix_wrist, bound, links, axis, backoff)
         k = prob.B.shape[1]
         margin, rho = cfg.margin * _MM, cfg.penalty * _MM  # mm; mm² of cost per mm
+        rho_max = _PENALTY_GROWTH * rho
         largest = _LARGEST_REGION * cfg.trust_region
 
         def merit(r, e, x):
@@ -632,6 +671,15 @@ class GraspRetargeter:
 
         X, x = X0, np.concatenate([np.zeros(k), np.clip(u0, self._u_lower, self._u_upper)])
         r, J, e, G = self._evaluate(prob, X, x)
+        if fix_wrist and k and np.any(e < -1e-3):
+            # a held wrist that may back off and starts in violation starts backed off all
+            # the way: from there the cost pulls it in while the constraints hold, which a
+            # local method does far better than climbing out of a deep violation
+            x_far = np.concatenate([prob.upper[:k], x[k:]])
+            X_far = moved(X, x, x_far)
+            far = self._evaluate(prob, X_far, x_far)
+            if np.sum(np.maximum(0, -far[2])) < np.sum(np.maximum(0, -e)):
+                X, x, (r, J, e, G) = X_far, x_far, far
         phi, delta, cap = merit(r, e, x), cfg.trust_region, largest
         best = (phi, X, x) if np.all(e >= -1e-3) else None  # the best iterate clear of all
         status, iteration = "iteration limit", 0
@@ -645,6 +693,17 @@ class GraspRetargeter:
                 if delta < 1e-6:
                     status = "QP failed"
                     break
+                continue
+            violation = np.sum(np.maximum(0.0, -e))
+            if (
+                violation > 1e-3
+                and rho < rho_max
+                and np.sum(np.maximum(0.0, -(e + G @ dz))) > 0.9 * violation
+            ):
+                # the step trades the violation for the cost: weigh the violation more (a
+                # steering rule for the L1 penalty) and solve the step again
+                rho = min(10.0 * rho, rho_max)
+                phi = merit(r, e, x)
                 continue
             pred = phi - (
                 0.5 * np.sum((r + J @ dz) ** 2)
@@ -683,8 +742,14 @@ class GraspRetargeter:
                     delta = min(2 * delta, cap)  # no further than below the last failure
                 cap = min(1.5 * cap, largest)
                 if pred < cfg.tip_tolerance * _MM * np.sqrt(2 * max(phi, 1e-12) * len(r)):
-                    status = "converged"  # the step just taken gained next to nothing
-                    break
+                    if np.all(e >= -1e-3):
+                        status = "converged"  # the step just taken gained next to nothing
+                        break
+                    if rho >= rho_max:
+                        status = "stalled in violation"
+                        break
+                    rho = min(10.0 * rho, rho_max)  # stalled in violation: weigh it more
+                    phi = merit(r, e, x)
             else:
                 cap = 0.7 * min(delta, np.abs(dz).max())
                 delta = 0.4 * min(delta, np.abs(dz).max())

@@ -3,16 +3,24 @@
 Built by ``grasp_poses``: the grasp is the retargeting result; the contacts are the grasp's
 fingertips projected onto the object surface.
 
-* The pre-grasp re-solves with every contact target moved ``pre_offset`` (5 cm) outward along
-  the object's local surface normal, every fingertip link at least ``pre_min_distance``
-  (4.5 cm) from the object and the rest of the hand clear of it. The wrist stays at X_OH,
-  except that it may back away along the palm normal (by up to ``pre_backoff``, each mm at a
-  price in the cost) where the joints alone cannot open the fingers that far; the grasp then
-  records that pre-grasp wrist pose (X_OH_pre). If that has no solution, the pre-grasp holds
-  the wrist and opens the fingers as far as they go.
-* The squeeze re-solves with the targets moved ``squeeze_offset`` (1 cm) inward, the wrist at
-  X_OH: the fingers' links (the spec's force links and the fingertip links) may penetrate the
-  object by at most that inward shift, the rest of the hand keeps clear of it.
+* The pre-grasp re-solves with every fingertip target moved ``pre_offset`` (5 cm) outward
+  along the object's local surface normal from where the fingertip is at the grasp, every
+  fingertip link at least ``pre_min_distance`` (4.5 cm) from the object and the rest of the
+  hand clear of it. The wrist stays at X_OH, except that it may back away along the palm
+  normal (by up to ``pre_backoff``, 10 cm, each mm at a price in the cost) where the joints
+  alone cannot open the fingers that far; the grasp then records that pre-grasp wrist pose
+  (X_OH_pre), and the execution shapes the hand from q_pre to q_grasp while the arm covers
+  that last stretch. If that has no solution, the pre-grasp holds the wrist and opens the
+  fingers as far as they go.
+* The squeeze re-solves with the fingertip targets moved ``squeeze_offset`` (1 cm) inward
+  beyond where each fingertip's pad touches the surface (a fingertip frame lies inside its
+  finger, behind the pad; a finger that stopped short of the surface at the grasp first closes
+  the gap), the wrist at X_OH: the fingers' links (the spec's force links and the fingertip
+  links) may penetrate the object by at most that inward shift, the rest of the hand keeps
+  clear of it. A finger the fit leaves pressing in less than the shift then closes further on
+  its own, along its grasp → squeeze motion (or the hand's closing direction), until its
+  deepest link is the shift in or its actuators reach their bounds (the deepest point of the
+  way when a finger curls past the surface first).
 
 Each pose's diagnostics give, per finger, the signed distance its fingertip frame reached
 from the object surface, so a pose that falls short says by how much. All in the object frame
@@ -20,6 +28,7 @@ O, SI units (diagnostics in mm); joint vectors keyed by ``joint_names`` / ``actu
 """
 
 import dataclasses as dc
+import functools
 import json
 from pathlib import Path
 
@@ -31,6 +40,8 @@ from omnidex_drake.retarget.retargeter import GraspRetargeter, RetargetResult
 # The pre-grasp keeps the fingertip links this much beyond pre_min_distance (m): the tip
 # frames lie up to about 1 mm outside their link's geometry.
 _TIP_FRAME_MARGIN = 0.002
+# Steps of the squeeze's per-finger search along its closing (over the actuators' whole room).
+_PRESS_STEPS = 16
 
 
 @dc.dataclass(kw_only=True)
@@ -114,6 +125,53 @@ def _finger_links(rt: GraspRetargeter) -> list[str]:
     return list(dict.fromkeys(links))
 
 
+def _finger_depth(rt, X_OH, u, direction, links, t: float) -> float:
+    """How deep (m) the deepest of ``links`` is in the object with the actuators at
+    u + t·direction (-inf when none is near it)."""
+    rt.set_state(X_OH, u + t * direction)
+    d = rt.link_distances()
+    return -min((d.get(link, np.inf) for link in links), default=np.inf)
+
+
+def _pressed_in(
+    rt: GraspRetargeter, X_OH: RigidTransform, u_grasp: np.ndarray, u_sq: np.ndarray, depth: float
+) -> np.ndarray:
+    """The squeeze actuators with each finger that presses into the object by less than
+    ``depth`` (m; its links' deepest penetration) closed further until it does or an actuator
+    reaches its bound: along the finger's own grasp → squeeze motion, or, where the fit did not
+    move it, along the hand's closing direction (``closing_sign``)."""
+    lo, hi = rt.actuator_bounds
+    u = np.array(u_sq, float)
+    for finger in rt.spec.fingers:
+        members = [i for i, a in enumerate(rt.spec.actuators) if a.finger == finger.name]
+        direction = np.zeros_like(u)
+        direction[members] = u[members] - np.asarray(u_grasp, float)[members]
+        if np.max(np.abs(direction)) < 1e-3:
+            direction[members] = [rt.spec.actuators[i].closing_sign for i in members]
+        direction /= np.max(np.abs(direction))
+        links = [*finger.force_links, rt.plant.GetFrameByName(finger.tip_frame).body().name()]
+        pressed = functools.partial(_finger_depth, rt, X_OH, u, direction, links)
+        if pressed(0.0) >= depth - 5e-4:
+            continue
+        room = np.where(direction > 0, (hi - u) / np.maximum(direction, 1e-12), np.inf)
+        room = np.where(direction < 0, (lo - u) / np.minimum(direction, -1e-12), room)
+        # the depth along the closing, in steps (a finger that curls past the surface presses
+        # less again): the first step that reaches the depth, refined by bisection, or the
+        # deepest step when none does
+        steps = np.linspace(0.0, float(np.min(room)), _PRESS_STEPS + 1)
+        depths = [pressed(t) for t in steps]
+        reached = [k for k, d in enumerate(depths) if d >= depth]
+        if not reached:
+            u = u + steps[int(np.argmax(depths))] * direction
+            continue
+        a, b = steps[reached[0] - 1], steps[reached[0]]
+        for _ in range(10):
+            mid = 0.5 * (a + b)
+            a, b = (mid, b) if pressed(mid) < depth else (a, mid)
+        u = u + a * direction
+    return u
+
+
 def _diagnostics(
     r: RetargetResult, tip_distance_m: dict[str, float], backoff_m: float = 0.0
 ) -> PoseDiagnostics:
@@ -137,7 +195,7 @@ def grasp_poses(
     pre_offset: float = 0.05,
     squeeze_offset: float = 0.01,
     pre_min_distance: float = 0.045,
-    pre_backoff: float = 0.06,
+    pre_backoff: float = 0.10,
 ) -> RobotGrasp:
     """The pre-grasp and squeeze poses around a solved grasp (module docstring); a
     ``pre_backoff`` of 0 keeps the pre-grasp wrist at X_OH whatever the fingertips reach."""
@@ -148,14 +206,27 @@ def grasp_poses(
     spec = rt.spec
     rt.set_state(grasp.X_OH, grasp.q_actuated)
     tips = [f.tip_frame for f in spec.fingers]
-    contacts, normals = {}, {}
+    contacts, normals, at_grasp = {}, {}, {}
     for finger, p in zip(spec.fingers, rt.frame_positions(tips), strict=True):
         _, c, n = rt.surface_point(p)
-        contacts[finger.name], normals[finger.name] = c, n
+        contacts[finger.name], normals[finger.name], at_grasp[finger.name] = c, n, p
+    # each fingertip link's gap to the object at the grasp (0 where its pad touches)
+    link_gap = rt.link_distances()
+    gap = {
+        f.name: max(0.0, link_gap.get(link, 0.0))
+        for f, link in zip(spec.fingers, _tip_links(rt), strict=True)
+    }
 
-    def shifted(offset: float) -> dict[str, tuple[np.ndarray, float]]:
+    def shifted(offset: float, *, from_pad: bool = False) -> dict[str, tuple[np.ndarray, float]]:
+        # from where each fingertip frame is at the grasp (it lies inside the finger, behind
+        # its pad), along the surface normal; from_pad: measured from where the pad would
+        # touch, so a finger that stopped short of the surface presses in as far as the others
         return {
-            f.tip_frame: (contacts[f.name] + offset * normals[f.name], 1.0) for f in spec.fingers
+            f.tip_frame: (
+                at_grasp[f.name] + (offset - (gap[f.name] if from_pad else 0.0)) * normals[f.name],
+                1.0,
+            )
+            for f in spec.fingers
         }
 
     held = dict(X_OH_init=grasp.X_OH, q_init=grasp.q_actuated, fix_wrist=True)
@@ -176,9 +247,21 @@ def grasp_poses(
     backoff = float(np.linalg.norm(pre.X_OH.translation() - grasp.X_OH.translation()))
     # the fingers press in by up to the inward shift; the palm keeps clear
     pressing = {link: -squeeze_offset for link in _finger_links(rt)}
+    squeeze_targets = shifted(-squeeze_offset, from_pad=True)
     squeeze = rt.solve(
-        targets=shifted(-squeeze_offset), min_distance=0.0, link_min_distance=pressing, **held
+        targets=squeeze_targets, min_distance=0.0, link_min_distance=pressing, **held
     )
+    if squeeze.success:  # fingers the fit left short of the full depth close further
+        squeeze = rt.result_at(
+            X_OH=grasp.X_OH,
+            q_actuated=_pressed_in(
+                rt, grasp.X_OH, grasp.q_actuated, squeeze.q_actuated, squeeze_offset
+            ),
+            targets=squeeze_targets,
+            like=squeeze,
+            min_distance=0.0,
+            link_min_distance=pressing,
+        )
     return RobotGrasp(
         hand=spec.name,
         object=object_name,
