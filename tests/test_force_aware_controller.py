@@ -199,3 +199,50 @@ def test_closing_passes_through_the_grasp_pose_at_constant_speed():
     # q_grasp = q_pre (no way to go before contact): the straight line, same speed
     c2 = controller(q_initial=Q_PRE, q_grasp=Q_PRE)
     assert c2._reference(0.5) == pytest.approx(Q_PRE + 0.5 * (Q_SQ - Q_PRE))
+
+
+def test_the_advance_shapes_the_hand_from_q_pre_to_q_grasp_on_schedule():
+    """A preshape schedule (a backed-off pre-grasp) moves the reference q_pre → q_grasp over
+    the advance; the closing then continues from q_grasp, never past q_squeeze."""
+    q_grasp = np.array([0.5, 0.5, -0.6])
+    c = controller(
+        q_grasp=q_grasp, preshape_times=[0.0, 0.2, 0.4], preshape_fraction=[0.0, 0.0, 1.0]
+    )
+    sim = Simulator(c)
+    ctx = sim.get_mutable_context()
+    set_inputs(c, ctx, phase=Phase.ADVANCE, q=np.zeros(3), f=np.zeros(2))
+    sim.Initialize()
+    sim.AdvanceTo(0.15)
+    np.testing.assert_allclose(out(c, ctx), Q_PRE, atol=1e-9)  # 0 until the pre-grasp pose
+    sim.AdvanceTo(0.305)  # halfway through the shaping
+    np.testing.assert_allclose(out(c, ctx), Q_PRE + 0.5 * (q_grasp - Q_PRE), atol=0.03)
+    sim.AdvanceTo(0.6)
+    np.testing.assert_allclose(out(c, ctx), q_grasp, atol=1e-9)
+    set_inputs(c, ctx, phase=Phase.CLOSE)
+    sim.AdvanceTo(0.63)  # closing resumes from q_grasp toward q_squeeze
+    q = out(c, ctx)
+    assert np.all(np.abs(q - q_grasp) < 0.1) and np.all(np.abs(Q_SQ - q) < np.abs(Q_SQ - q_grasp))
+    sim.AdvanceTo(3.0)
+    np.testing.assert_allclose(out(c, ctx), Q_SQ, atol=1e-9)
+
+
+def test_without_a_preshape_schedule_the_advance_holds_q_pre():
+    c, sim, ctx = make()
+    set_inputs(c, ctx, phase=Phase.ADVANCE)
+    sim.AdvanceTo(0.5)
+    np.testing.assert_allclose(out(c, ctx), Q_PRE)
+
+
+@pytest.mark.parametrize(
+    "kw",
+    [
+        dict(preshape_times=[0.0, 1.0], preshape_fraction=[0.0, 1.0]),  # no q_grasp
+        dict(q_grasp=Q_PRE, preshape_times=[0.0, 1.0], preshape_fraction=[0.0, 1.5]),
+        dict(q_grasp=Q_PRE, preshape_times=[1.0, 0.0], preshape_fraction=[0.0, 1.0]),
+        dict(q_grasp=Q_PRE, preshape_times=[0.0, 1.0], preshape_fraction=[0.0]),
+        dict(q_grasp=Q_PRE, preshape_times=[0.0, np.nan], preshape_fraction=[0.0, 1.0]),
+    ],
+)
+def test_a_bad_preshape_schedule_is_refused(kw):
+    with pytest.raises(ValueError, match="preshape"):
+        controller(**kw)

@@ -338,3 +338,47 @@ def test_pre_grasp_never_backs_off_downward():
     assert X_pre.translation() == pytest.approx(
         [0.5 - 0.1 * np.cos(up), 0.0, 0.1 + 0.1 * np.sin(up)]
     )
+
+
+def test_a_backed_off_pre_grasp_shapes_the_hand_over_the_advance_end(plant, side_grasp):
+    """With a preshape distance the hand moves q_hand → q_hand_grasp over the advance's last
+    stretch, in proportion to the way covered; the pre-grasp stays 10 cm back (the stretch
+    is shorter) and every waypoint is planned and checked with its share of the hand."""
+    from omnidex_drake.evaluation.station_grasp import station_grasp
+
+    g = station_grasp(Scenario())  # q_pre open, q_squeeze closed: shape to halfway
+    halfway = 0.5 * (np.array(g.q_pre) + np.array(g.q_squeeze))
+    motion = plan_grasp_motion(
+        plant=plant,
+        q_current=plant.arm_spec.configuration("home"),
+        X_WH_grasp=plant.hand_pose(q_arm=side_grasp),
+        q_hand=np.array(g.q_pre),
+        hand_joint_names=g.joint_names,
+        q_hand_grasp=halfway,
+        preshape_distance=0.04,
+    )
+    q_closed = plant.hand_q(halfway, joint_names=g.joint_names)
+    share = motion.advance_hand_fraction
+    assert len(share) == len(motion.advance.waypoints)
+    to_go = [
+        np.linalg.norm(X.translation() - motion.X_WH_grasp.translation())
+        for X in motion.advance.X_WH_waypoints
+    ]
+    np.testing.assert_allclose(share, np.clip(1.0 - np.array(to_go) / 0.04, 0.0, 1.0))
+    assert share[0] == 0.0 and share[-1] == 1.0 and np.all(np.diff(share) >= 0)
+    assert to_go[0] == pytest.approx(0.10, abs=1e-9)  # max(pre_grasp_distance, preshape)
+    np.testing.assert_allclose(motion.q_hand_grasp, q_closed)
+    # without one, the hand holds q_hand all the way
+    plain = plan_grasp_motion(
+        plant=plant,
+        q_current=plant.arm_spec.configuration("home"),
+        X_WH_grasp=plant.hand_pose(q_arm=side_grasp),
+    )
+    assert np.all(plain.advance_hand_fraction == 0.0)
+    with pytest.raises(ValueError, match="preshape_distance"):
+        plan_grasp_motion(
+            plant=plant,
+            q_current=side_grasp,
+            X_WH_grasp=plant.hand_pose(q_arm=side_grasp),
+            preshape_distance=-0.01,
+        )

@@ -4,7 +4,9 @@
 the object where the scenario says, starts the arm at ``start_configuration`` with the hand at
 the grasp's q_pre, plans the arm motion (``planning.plan_grasp_motion``: approach to the
 pre-grasp 10 cm back along the palm normal, straight advance, 10 cm lift) for the hand pose
-X_WH = X_WO · X_OH, and builds the execution diagram::
+X_WH = X_WO · X_OH — when the grasp's pre-grasp wrist pose X_OH_pre is backed off from X_OH,
+the hand shapes from q_pre to q_grasp over that last stretch of the advance, checked at every
+waypoint, and the closing continues from q_grasp — and builds the execution diagram::
 
                  ┌─────────────────┐ arm.position  ┌──────────┐
           ┌─────►│ GraspSequencer  ├──────────────►│          │
@@ -130,7 +132,7 @@ def _check_grasp(grasp: RobotGrasp, scenario: Scenario) -> None:
     numbers = {
         "X_OH": grasp.X_OH,
         **{f: getattr(grasp, f) for f in ("q_pre", "q_grasp", "q_squeeze")},
-        **{f: getattr(grasp, f) for f in ("actuators_pre", "actuators_squeeze")},
+        **{f: getattr(grasp, f) for f in ("actuators_pre", "actuators_grasp", "actuators_squeeze")},
     }
     for field, value in numbers.items():
         a = np.asarray(value, float)
@@ -273,6 +275,11 @@ def run_grasp(
         planning.plant.CreateDefaultContext(),
         planning.plant.GetBodyByName(planning.arm_spec.base_link, planning.arm),
     ).translation()
+    # a pre-grasp wrist backed off from the grasp pose: the hand shapes from q_pre to q_grasp
+    # over the advance's last stretch, that long
+    preshape = float(
+        np.linalg.norm(grasp.X_OH_pre_transform.translation() - grasp.X_OH_transform.translation())
+    )
     for X_WH in symmetric_grasp_poses(
         X_WO=X_WO,
         X_OH=grasp.X_OH_transform,
@@ -293,6 +300,8 @@ def run_grasp(
                 q_hand_lift=np.asarray(grasp.q_squeeze),
                 hand_joint_names=list(grasp.joint_names),
                 config=config.planning,
+                q_hand_grasp=np.asarray(grasp.q_grasp) if preshape > 0 else None,
+                preshape_distance=preshape,
             )
             break
         except PlanningError as e:
@@ -377,6 +386,15 @@ def symmetric_grasp_poses(
     return sorted(poses, key=lambda X: -float(X.rotation().matrix()[:, 2] @ radial))
 
 
+def _preshape_schedule(motion) -> tuple[np.ndarray, np.ndarray] | None:
+    """(advance waypoint times, the hand's share of q_pre → q_grasp there), or None when the
+    hand holds q_pre through the advance."""
+    share = motion.advance_hand_fraction
+    if share is None or not np.any(share > 0):
+        return None
+    return np.asarray(motion.advance.trajectory.get_segment_times()), np.asarray(share)
+
+
 def _rounded(v) -> list[float]:
     return [round(float(x), 5) for x in v]
 
@@ -410,10 +428,12 @@ def build_execution_diagram(
     forces: dict[str, float],
     config: GraspRunConfig,
     meshcat: Meshcat | None = None,
+    preshape: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> ExecutionDiagram:
     """Station + sequencer + force-aware hand controller + loggers (module docstring's
     picture). ``segments`` are the arm trajectories ("approach", "advance", "lift"); None
-    builds the same diagram with no plan (the sequencer starts in FAILED_IK)."""
+    builds the same diagram with no plan (the sequencer starts in FAILED_IK). ``preshape``:
+    (times after the advance began, share of q_pre → q_grasp) for the hand controller."""
     spec = load_hand_spec(scenario.hand.model)
     a, h = scenario.arm.name, scenario.hand.name
     builder = DiagramBuilder()
@@ -438,7 +458,13 @@ def build_execution_diagram(
             force_feedback=config.force_feedback,
             hold_at=config.hold_at,
             lock_dwell=config.lock_dwell,
-            q_grasp=np.asarray(grasp.actuators_grasp, float) if config.through_grasp else None,
+            q_grasp=(
+                np.asarray(grasp.actuators_grasp, float)
+                if config.through_grasp or preshape is not None
+                else None
+            ),
+            preshape_times=None if preshape is None else preshape[0],
+            preshape_fraction=None if preshape is None else preshape[1],
         ),
     )
     sequencer = builder.AddNamedSystem(
@@ -500,6 +526,7 @@ def _simulate(
         forces=forces,
         config=config,
         meshcat=meshcat,
+        preshape=_preshape_schedule(motion),
     )
     diagram, station = parts.diagram, parts.station
     controller, sequencer = parts.controller, parts.sequencer

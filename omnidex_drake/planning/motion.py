@@ -8,7 +8,11 @@
    at samples (``path_check_step``).
 2. **advance**: pre-grasp → grasp along the straight line in W, orientation held: IK at
    ``num_advance_waypoints`` points, each seeded from the one before, the target object left
-   out of the distance constraint (the open hand closes in on it).
+   out of the distance constraint (the open hand closes in on it). With a ``preshape_distance``
+   (a grasp whose pre-grasp wrist pose is backed off from the grasp pose by that much; the
+   pre-grasp lies at least that far back), over the advance's last ``preshape_distance`` the
+   hand moves from ``q_hand`` to ``q_hand_grasp`` in proportion to the way covered
+   (``GraspMotion.advance_hand_fraction``); every waypoint's hand is checked at its share.
 3. **lift**: grasp → ``lift_height`` straight up (+z of W), orientation held, the same way.
 
 Between advance and lift the hand closes (the force-aware controller's business). Every
@@ -83,6 +87,10 @@ class GraspMotion:
     # Smallest signed distance (m) between the open hand and the environment along the advance
     # before its last waypoint (negative: the hand brushes into the object).
     advance_min_distance: float = float("inf")
+    # Per advance waypoint, the share of the way q_hand → q_hand_grasp the hand has moved
+    # (all 0 without a preshape), and that grasp-pose hand vector (default q_hand).
+    advance_hand_fraction: np.ndarray | None = None
+    q_hand_grasp: np.ndarray | None = None
 
     @property
     def segments(self) -> list[MotionSegment]:
@@ -161,16 +169,17 @@ def _cartesian_waypoints(
     segment: str,
     poses: list[RigidTransform],
     q_start: np.ndarray,
-    q_hand: np.ndarray,
+    q_hand: np.ndarray | list[np.ndarray],
     config: PlanningConfig,
 ) -> np.ndarray:
-    """IK along ``poses[1:]``, each seeded from (and pulled toward) the previous solution."""
+    """IK along ``poses[1:]``, each seeded from (and pulled toward) the previous solution;
+    ``q_hand`` is the hand vector, or one per pose."""
     waypoints = [q_start]
     for k, X_WH in enumerate(poses[1:], start=1):
         result = solve_arm_ik(
             plant=plant,
             X_WH=X_WH,
-            q_hand=q_hand,
+            q_hand=q_hand[k] if isinstance(q_hand, list) else q_hand,
             q_seed=waypoints[-1],
             exclude_target=True,
             config=config,
@@ -219,6 +228,8 @@ def plan_grasp_motion(
     q_hand_lift: np.ndarray | None = None,
     hand_joint_names: list[str] | None = None,
     config: PlanningConfig | None = None,
+    q_hand_grasp: np.ndarray | None = None,
+    preshape_distance: float = 0.0,
 ) -> GraspMotion:
     """Plans approach, advance and lift for a grasp with the hand base at ``X_WH_grasp``.
 
@@ -232,6 +243,8 @@ def plan_grasp_motion(
         hand_joint_names: the joint names of the hand vectors' entries (default
             ``plant.hand_joint_names`` order).
         config: planning settings; default ``PlanningConfig()``.
+        q_hand_grasp: the hand joint vector at the grasp pose (e.g. q_grasp), reached over
+            the advance's last ``preshape_distance`` (m); default q_hand.
 
     Raises:
         PlanningError: an IK or the path check failed (the message names the segment).
@@ -250,13 +263,18 @@ def plan_grasp_motion(
     hand_lift = (
         hand if q_hand_lift is None else plant.hand_q(q_hand_lift, joint_names=hand_joint_names)
     )
+    hand_grasp = (
+        hand if q_hand_grasp is None else plant.hand_q(q_hand_grasp, joint_names=hand_joint_names)
+    )
+    if not (np.isfinite(preshape_distance) and preshape_distance >= 0):
+        raise ValueError(f"preshape_distance must be finite and >= 0, got {preshape_distance}")
     v = config.velocity_scale * plant.velocity_limits
     a = config.acceleration_scale * plant.acceleration_limits
 
     X_pre = pre_grasp_pose(
         X_WH_grasp=X_WH_grasp,
         palm_normal_H=plant.hand_spec.palm_normal_H,
-        distance=config.pre_grasp_distance,
+        distance=max(config.pre_grasp_distance, preshape_distance),
     )
     pre = solve_arm_ik(plant=plant, X_WH=X_pre, q_hand=hand, q_seed=q0, config=config)
     if not pre.success:
@@ -272,18 +290,25 @@ def plan_grasp_motion(
     )
 
     advance_poses = _line_poses(X_pre, X_WH_grasp, config.num_advance_waypoints)
+    to_go = [np.linalg.norm(X.translation() - X_WH_grasp.translation()) for X in advance_poses]
+    share = (
+        np.clip(1.0 - np.array(to_go) / preshape_distance, 0.0, 1.0)
+        if preshape_distance > 0
+        else np.zeros(len(advance_poses))
+    )
+    hands = [hand + b * (hand_grasp - hand) for b in share]
     advance_q = _cartesian_waypoints(
         plant=plant,
         segment="advance",
         poses=advance_poses,
         q_start=pre.q_arm,
-        q_hand=hand,
+        q_hand=hands,
         config=config,
     )
     # the open hand sweeps toward the target: it may touch it only at the end of the advance
     advance_min_distance = np.inf
     for k, q in enumerate(advance_q[:-1]):
-        d, first, second = plant.closest_pair(q_arm=q, q_hand=hand, exclude_target=False)
+        d, first, second = plant.closest_pair(q_arm=q, q_hand=hands[k], exclude_target=False)
         advance_min_distance = min(advance_min_distance, d)
         if d < -config.advance_penetration_tolerance:
             raise PlanningError(
@@ -329,4 +354,6 @@ def plan_grasp_motion(
         advance=advance,
         lift=lift,
         advance_min_distance=float(advance_min_distance),
+        advance_hand_fraction=share,
+        q_hand_grasp=hand_grasp,
     )

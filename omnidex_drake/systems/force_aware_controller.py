@@ -17,6 +17,12 @@ where it stopped. Under a PD servo the gap between command and measurement is wh
 holding the measurement lets the finger relax and the grip force fall off, so "command" is the
 faithful choice for the simulated hand too.
 
+During the ADVANCE (mode PRESHAPE) the hand holds q_pre, unless a preshape schedule is given
+(``preshape_times``, ``preshape_fraction``: the share b ∈ [0, 1] of the way q_pre → q_grasp at
+those times after the advance began, e.g. 0 until the arm passes a backed-off pre-grasp wrist
+pose, then rising to 1 at the grasp pose): then the reference follows the first leg of the
+closing reference to b, and the closing continues from there.
+
 A finger that never reaches its target ends at q_squeeze. With ``force_feedback=False`` no
 finger ever locks: open-loop position control to q_squeeze, the paper's "without force"
 ablation (Table III). Every command lies, per actuator, between q_pre and q_squeeze and inside
@@ -53,7 +59,7 @@ class ForceAwareHandController(LeafSystem):
     lag the inputs by one period as on a real controller. A finger locks after its force stayed
     at or above its target for ``lock_dwell`` seconds (debouncing impact spikes). Discrete
     state: [s, mode, locked (nf), held position (nu), last command (nu), updates above the
-    target in a row (nf)].
+    target in a row (nf), time in the current mode (s)].
     """
 
     def __init__(
@@ -72,6 +78,8 @@ class ForceAwareHandController(LeafSystem):
         hold_at: str = "command",
         lock_dwell: float = 0.02,
         q_grasp: np.ndarray | None = None,
+        preshape_times: np.ndarray | None = None,
+        preshape_fraction: np.ndarray | None = None,
     ):
         super().__init__()
         if hold_at not in ("command", "measured"):
@@ -119,7 +127,26 @@ class ForceAwareHandController(LeafSystem):
             first = np.max(np.abs(self._q_grasp - self._q_pre))
             second = np.max(np.abs(self._q_sq - self._q_grasp))
             self._s_grasp = first / (first + second) if first + second > 0 else 0.0
+        self._preshape = None
+        if preshape_times is not None or preshape_fraction is not None:
+            times = np.asarray(preshape_times, float).reshape(-1)
+            share = np.asarray(preshape_fraction, float).reshape(-1)
+            if self._q_grasp is None:
+                raise ValueError("ForceAwareHandController: a preshape schedule needs q_grasp")
+            if (
+                times.shape != share.shape
+                or len(times) < 1
+                or not np.all(np.isfinite(times) & np.isfinite(share))
+                or np.any(np.diff(times) < 0)
+                or np.any((share < 0) | (share > 1))
+            ):
+                raise ValueError(
+                    "ForceAwareHandController: preshape_times (non-decreasing) and "
+                    "preshape_fraction (in [0, 1]) must be finite and of one length"
+                )
+            self._preshape = (times, share)
         self._target, self._finger, self._nf, self._n = target_force, finger, nf, n
+        self._period = update_period
         self._rate = update_period / close_time
         if not lock_dwell >= 0:
             raise ValueError("ForceAwareHandController: lock_dwell must be >= 0")
@@ -139,6 +166,7 @@ class ForceAwareHandController(LeafSystem):
                 self._q_initial,
                 self._q_initial,
                 np.zeros(nf),
+                [0.0],
             ]
         )
         self._state = self.DeclareDiscreteState(x0)
@@ -152,19 +180,25 @@ class ForceAwareHandController(LeafSystem):
         nf, n = self._nf, self._n
         locked = x[2 : 2 + nf] > 0.5
         held, last = x[2 + nf : 2 + nf + n], x[2 + nf + n : 2 + nf + 2 * n]
-        return x[0], int(round(x[1])), locked, held, last, x[2 + nf + 2 * n :]
+        return x[0], int(round(x[1])), locked, held, last, x[2 + nf + 2 * n : 2 + 2 * nf + 2 * n]
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
-        s, _, locked, held, last, above = self._split(
-            context.get_discrete_state(self._state).value()
-        )
+        x_now = context.get_discrete_state(self._state).value()
+        s, previous, locked, held, last, above = self._split(x_now)
         held, locked, above = held.copy(), locked.copy(), above.copy()
         mode = hand_mode(Phase(int(round(self._phase.Eval(context)[0]))))
+        elapsed = x_now[-1] + self._period if mode == previous else 0.0
         if mode is HandMode.HOLD_INITIAL:
             cmd = self._q_initial
-        elif mode in (HandMode.OPEN, HandMode.RELEASE):
+        elif mode in (HandMode.OPEN, HandMode.RELEASE) or (
+            mode is HandMode.PRESHAPE and self._preshape is None
+        ):
             s, locked[:], above[:] = 0.0, False, 0.0
             cmd = self._q_pre
+        elif mode is HandMode.PRESHAPE:
+            locked[:], above[:] = False, 0.0
+            s = float(np.interp(elapsed, *self._preshape)) * self._s_grasp_or_whole()
+            cmd = self._reference(s)
         elif mode is HandMode.FREEZE:
             cmd = last
         else:  # CLOSE
@@ -185,9 +219,17 @@ class ForceAwareHandController(LeafSystem):
             is_locked = np.where(self._finger >= 0, locked[np.maximum(self._finger, 0)], False)
             cmd = np.where(is_locked, held, cmd)
         # never past q_squeeze, never outside the limits (q_pre, q_squeeze are clamped)
-        cmd = np.clip(cmd, self._seg_lo, self._seg_hi) if mode is HandMode.CLOSE else cmd
-        x = np.concatenate([[s, float(mode)], locked.astype(float), held, cmd, above])
+        if mode in (HandMode.CLOSE, HandMode.PRESHAPE):
+            cmd = np.clip(cmd, self._seg_lo, self._seg_hi)
+        x = np.concatenate([[s, float(mode)], locked.astype(float), held, cmd, above, [elapsed]])
         discrete_state.set_value(int(self._state), x)
+
+    def _s_grasp_or_whole(self) -> float:
+        """The closing progress at which the reference reaches q_grasp (1 when q_grasp lies
+        at an end of the closing)."""
+        if self._s_grasp <= 0.0 or self._s_grasp >= 1.0:
+            return 1.0 if self._s_grasp >= 1.0 else 0.0
+        return self._s_grasp
 
     def _reference(self, s: float) -> np.ndarray:
         """The closing reference at progress s: linear q_pre → q_squeeze, or piecewise linear

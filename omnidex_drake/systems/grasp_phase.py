@@ -12,7 +12,8 @@ class Phase(enum.IntEnum):
 
     MOVE_TO_PREGRASP = 0  # arm to the pre-grasp pose; hand holds its initial posture
     OPEN = 1  # arm holds; hand opens to q_pre
-    ADVANCE = 2  # arm advances in a straight line to the grasp pose; hand at q_pre
+    ADVANCE = 2  # arm advances in a straight line to the grasp pose; hand at q_pre, shaping
+    # toward q_grasp over the advance's last stretch when the grasp has a backed-off pre-grasp
     CLOSE = 3  # arm holds; fingers close under force control
     LIFT = 4  # arm lifts; fingers hold (unlocked ones keep closing toward q_squeeze)
     HOLD = 5  # arm holds the lifted pose
@@ -39,6 +40,7 @@ class HandMode(enum.IntEnum):
     CLOSE = 2  # close from q_pre toward q_squeeze, locking fingers at F_target
     RELEASE = 3  # command q_pre (after a failure)
     FREEZE = 4  # keep the last command (the whole robot stops)
+    PRESHAPE = 5  # q_pre, moving toward q_grasp on the controller's preshape schedule
 
 
 def hand_mode(phase: Phase) -> HandMode:
@@ -47,8 +49,10 @@ def hand_mode(phase: Phase) -> HandMode:
         return HandMode.HOLD_INITIAL
     if phase is Phase.FAILED_TIMEOUT:
         return HandMode.FREEZE
-    if phase in (Phase.OPEN, Phase.ADVANCE):
+    if phase is Phase.OPEN:
         return HandMode.OPEN
+    if phase is Phase.ADVANCE:
+        return HandMode.PRESHAPE
     if phase in (Phase.CLOSE, Phase.LIFT, Phase.HOLD, Phase.DONE):
         return HandMode.CLOSE
     return HandMode.RELEASE
