@@ -162,6 +162,10 @@ def retarget(
         Path | None,
         typer.Option(help="Grasp mode: a PNG of the first grasp (hand, object, keypoints)."),
     ] = None,
+    squeeze_depth: Annotated[
+        float,
+        typer.Option(help="Grasp mode: how far (m) the squeeze presses the fingers in."),
+    ] = 0.01,
 ) -> None:
     """Retarget human hand keypoints to a robot hand; write the result and a summary."""
     import json
@@ -221,7 +225,11 @@ def retarget(
             )
             if object_name or mesh:
                 name = object_name or str(mesh)
-                grasps.append(dataclasses.asdict(grasp_poses(rt, r, object_name=name)))
+                grasps.append(
+                    dataclasses.asdict(
+                        grasp_poses(rt, r, object_name=name, squeeze_offset=squeeze_depth)
+                    )
+                )
         if grasps:
             result["grasps"] = grasps
         if picture is not None:

@@ -51,3 +51,14 @@ def test_bad_directions_are_refused(bottle_grasp):
         proposer.propose(approach_O=(0.0, 0.0, -1.0), up_O=(0.0, 0.0, 1.0))
     with pytest.raises(ValueError, match="misses"):
         proposer.propose(approach_O=(0.0, 1.0, 0.0), target_O=(0.5, 0.0, 0.05))
+
+
+def test_thumb_poses_no_human_hand_takes_are_skipped():
+    """Approaching the cracker box's wide face, some candidate thumb poses bend the thumb
+    behind the palm (the keypoints' chirality check refuses them); they are not candidates,
+    and the proposal is a valid right hand."""
+    geometry = ObjectGeometry(object_name="cracker_box")
+    p = HumanGraspProposer(geometry=geometry, config=ProposerConfig(hand_scale=0.84)).propose(
+        approach_O=(0.0, 1.0, 0.0), up_O=(0.0, 0.0, 1.0)
+    )
+    assert p.hand.handedness == "right" and p.hand.keypoints.shape == (21, 3)

@@ -25,6 +25,7 @@ from omnidex_drake.human import (
     FINGER_KEYPOINTS,
     FingerAngles,
     HumanHand,
+    HumanHandError,
     keypoints_from_angles,
 )
 from omnidex_drake.objects.geometry import ObjectGeometry
@@ -221,7 +222,10 @@ class HumanGraspProposer:
         antipode = index_tip - 2.0 * ((index_tip - hit) @ across) * across
         for a in self.config.thumb_abductions:
             for s in self.config.thumb_curls:
-                k = in_O(self._hand({**curl, "thumb": s}, a))
+                try:
+                    k = in_O(self._hand({**curl, "thumb": s}, a))
+                except HumanHandError:  # a thumb bent behind the palm: no human hand
+                    continue
                 # touching with the distal phalanx, nothing of the thumb from its MCP on
                 # inside the object (its base, the thenar, may rest on it)
                 tol = self.config.touch_tolerance
