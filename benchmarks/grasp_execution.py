@@ -6,9 +6,15 @@ force feedback.
     at 2 ms;
 (b) success, lift, max finger force and damage with and without force feedback over the object
     set, each object placed at the side-grasp configuration's grasp centre and grasped from it
-    (``tests/grasp_fixtures.demo_grasp``: a fixed, robot-native grasp, not a retargeted one).
+    (``evaluation.station_grasp``: a fixed, robot-native grasp, not a retargeted one).
+(c) the same with retargeted grasps: for each hand and object (default: the can), the
+    offline human grasp (``generation.offline_grasp``: proposer → retargeting → pre-grasp and
+    squeeze poses, the squeeze ``--squeeze-depth`` in), with and without force feedback, and
+    its real-time factor.
 Prints a table per part. Usage:
     .venv/bin/python benchmarks/grasp_execution.py [--hand inspire] [--objects can,bottle]
+        [--skip-timing] [--skip-objects] [--retargeted-hands inspire,leap,shadow]
+        [--retargeted-objects can,mug] [--squeeze-depth 0.02]
 """
 
 import argparse
@@ -16,6 +22,7 @@ import platform
 
 from omnidex_drake.evaluation.grasp_episode import GraspRunConfig, run_grasp
 from omnidex_drake.evaluation.station_grasp import demo_scenario, station_grasp
+from omnidex_drake.generation.offline_grasp import OfflineGraspError, offline_robot_grasp
 from omnidex_drake.objects import available_objects
 
 
@@ -24,6 +31,10 @@ def main() -> None:
     parser.add_argument("--hand", default="inspire")
     parser.add_argument("--objects", default=",".join(available_objects()))
     parser.add_argument("--skip-timing", action="store_true")
+    parser.add_argument("--skip-objects", action="store_true")
+    parser.add_argument("--retargeted-hands", default="inspire,leap,shadow")
+    parser.add_argument("--retargeted-objects", default="can")
+    parser.add_argument("--squeeze-depth", type=float, default=0.02)
     args = parser.parse_args()
     print(
         f"machine: {platform.machine()}, {platform.processor() or 'cpu'}, python "
@@ -41,23 +52,50 @@ def main() -> None:
                 f"{o.real_time_factor:>6.2f} {'success' if o.success else o.failure:>10}",
                 flush=True,
             )
-    print("(b) the object set, with and without force feedback")
-    print(
-        f"{'object':>12} {'force':>6} {'success':>8} {'lift cm':>8} {'max F N':>8} "
-        f"{'limit N':>8} {'damage':>7} {'failure':>20}"
+    header = (
+        f"{'':>12} {'force':>6} {'success':>8} {'lift cm':>8} {'max F N':>8} "
+        f"{'limit N':>8} {'damage':>7} {'RTF':>5} {'failure':>20}"
     )
-    for name in args.objects.split(","):
-        s = demo_scenario(args.hand, name)
-        g = station_grasp(s)
-        for feedback in (True, False):
-            o = run_grasp(scenario=s, grasp=g, config=GraspRunConfig(force_feedback=feedback))
-            limit = "-" if o.fragility_limit_N is None else f"{o.fragility_limit_N:g}"
-            print(
-                f"{name:>12} {'on' if feedback else 'off':>6} {str(o.success):>8} "
-                f"{100 * o.lift_height_m:>8.1f} {max(o.max_finger_force_N.values()):>8.1f} "
-                f"{limit:>8} {str(o.damage):>7} {o.failure[:20]:>20}",
-                flush=True,
-            )
+    if not args.skip_objects:
+        print("(b) the object set, with and without force feedback")
+        print(header)
+        for name in args.objects.split(","):
+            s = demo_scenario(args.hand, name)
+            g = station_grasp(s)
+            for feedback in (True, False):
+                _row(name, run_grasp(scenario=s, grasp=g, config=_config(feedback)), feedback)
+    hands = [h for h in args.retargeted_hands.split(",") if h]
+    if hands:
+        print(f"(c) retargeted offline human grasps, squeeze {args.squeeze_depth} m")
+        print(header)
+        for obj in args.retargeted_objects.split(","):
+            for hand in hands:
+                label = f"{hand} {obj}"
+                try:
+                    g = offline_robot_grasp(
+                        hand=hand, object_name=obj, squeeze_offset=args.squeeze_depth
+                    ).grasp
+                except OfflineGraspError as e:
+                    print(f"{label:>12} no grasp: {e}")
+                    continue
+                s = demo_scenario(hand, obj)
+                for feedback in (True, False):
+                    o = run_grasp(scenario=s, grasp=g, config=_config(feedback))
+                    _row(label, o, feedback)
+
+
+def _config(feedback: bool) -> GraspRunConfig:
+    return GraspRunConfig(force_feedback=feedback)
+
+
+def _row(name: str, o, feedback: bool) -> None:
+    limit = "-" if o.fragility_limit_N is None else f"{o.fragility_limit_N:g}"
+    print(
+        f"{name:>12} {'on' if feedback else 'off':>6} {str(o.success):>8} "
+        f"{100 * o.lift_height_m:>8.1f} {max(o.max_finger_force_N.values()):>8.1f} "
+        f"{limit:>8} {str(o.damage):>7} {o.real_time_factor:>5.2f} {o.failure[:20]:>20}",
+        flush=True,
+    )
 
 
 if __name__ == "__main__":

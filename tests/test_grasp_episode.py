@@ -145,25 +145,13 @@ def test_a_retargeted_human_grasp_lifts_and_holds_the_can(tmp_path):
     pre-grasp (wrist backed off) and squeeze (2 cm) poses, executed on Gen3 + Inspire: the hand
     shapes over the end of the advance, closes under force feedback and lifts the can 8 cm or
     more, holding it 2 s without slipping 2 cm (issue 4's end-to-end criterion)."""
-    from omnidex_drake.generation.grasp_proposer import HumanGraspProposer, ProposerConfig
-    from omnidex_drake.objects.geometry import ObjectGeometry
-    from omnidex_drake.retarget import GraspRetargeter, grasp_poses
+    from omnidex_drake.generation.offline_grasp import offline_robot_grasp
 
-    geometry = ObjectGeometry(object_name="can")
-    lo, hi = geometry.bounding_box()
-    target = 0.5 * (lo + hi)
-    target[2] = lo[2] + 0.7 * (hi[2] - lo[2])
-    rt = GraspRetargeter(hand="inspire", object_name="can", table=True)
-    proposer = HumanGraspProposer(
-        geometry=geometry, config=ProposerConfig(hand_scale=rt.spec.finger_scale)
-    )
-    human = proposer.propose(approach_O=(0.0, 0.7, -0.7), up_O=(0.0, 0.0, 1.0), target_O=target)
-    result = rt.retarget(human.hand)
-    assert result.success, result.status
     # the squeeze 2 cm in: the simulated Inspire servo (kp 2 N·m/rad, hands/specs/inspire.yaml)
     # is far more compliant than the real lead screws, and 1 cm of squeeze builds only 2-4 N
     # against the 3.4 N target there, too little to lift the can
-    grasp = grasp_poses(rt, result, object_name="can", squeeze_offset=0.02)
+    grasp = offline_robot_grasp(hand="inspire", object_name="can", squeeze_offset=0.02).grasp
+    assert grasp.diagnostics["grasp"].success
     assert grasp.X_OH_pre is not None  # the wrist backs off: the advance shapes the hand
     outcome = run_grasp(scenario=demo_scenario("inspire", "can"), grasp=grasp, out_dir=tmp_path)
     assert outcome.success, outcome.failure

@@ -62,3 +62,26 @@ def test_thumb_poses_no_human_hand_takes_are_skipped():
         approach_O=(0.0, 1.0, 0.0), up_O=(0.0, 0.0, 1.0)
     )
     assert p.hand.handedness == "right" and p.hand.keypoints.shape == (21, 3)
+
+
+def test_offline_robot_grasp_names_the_stage_that_fails():
+    from omnidex_drake.generation.offline_grasp import OfflineGraspError, offline_robot_grasp
+
+    with pytest.raises(ValueError, match="height_fraction"):
+        offline_robot_grasp(hand="inspire", object_name="can", height_fraction=1.5)
+    with pytest.raises(OfflineGraspError, match="proposal: up_O is parallel"):
+        offline_robot_grasp(
+            hand="inspire", object_name="can", approach_O=(0, 0, -1), up_O=(0, 0, 1)
+        )
+    with pytest.raises(ValueError, match="unknown|no such|not found|catalogue"):
+        offline_robot_grasp(hand="inspire", object_name="anvil")
+
+
+def test_offline_robot_grasp_of_the_can_is_clear_with_its_poses():
+    from omnidex_drake.generation.offline_grasp import offline_robot_grasp
+
+    g = offline_robot_grasp(hand="inspire", object_name="can")
+    assert g.grasp.hand == "inspire" and g.grasp.object == "can"
+    assert g.grasp.diagnostics["grasp"].min_distance_mm >= -0.5
+    assert min(g.grasp.diagnostics["pre"].fingertip_surface_distance_mm.values()) >= 45.0
+    assert all(g.proposal.touching.values())
