@@ -5,6 +5,9 @@
     omnidex grasp   --grasp ROBOT_GRASP.json (--scenario FILE | [--hand NAME]
                     [--object NAME | --mesh PATH --mass KG]) [--object-pose X Y YAW_DEG]
                     [--no-force] [--disturbance] --out DIR
+    omnidex retarget --hand NAME --human FILE (--object NAME | --mesh PATH) [--trajectory] --out F
+    omnidex perceive --rgb FILE --depth FILE --intrinsics FILE (--object NAME | --mesh PATH)
+                    [--mask FILE] [--scale] --out FILE
     omnidex list
 
 Without ``--scenario`` the embedded default scenario is used (Gen3 7-DoF + Inspire over a soup
@@ -353,6 +356,76 @@ def grasp(
         console.print(f"  {key}: {out / name}")
     if not outcome.success:
         raise typer.Exit(code=1)
+
+
+@app.command()
+def perceive(
+    rgb: Annotated[Path, typer.Option(help="Colour image (PNG/JPG) of the observation.")],
+    depth: Annotated[Path, typer.Option(help="Depth image: 16-bit PNG × the depth scale.")],
+    intrinsics: Annotated[
+        Path, typer.Option(help="JSON/YAML: fx, fy, ppx, ppy, width, height, depth_scale.")
+    ],
+    out: Annotated[Path, typer.Option(help="Result JSON file.")],
+    object_name: Annotated[
+        str | None, typer.Option("--object", help="Catalogue object (its visual geometry).")
+    ] = None,
+    mesh: Annotated[Path | None, typer.Option(help="The object's mesh file instead.")] = None,
+    mask: Annotated[
+        Path | None, typer.Option(help="Object mask image (nonzero = object); default: found.")
+    ] = None,
+    scale: Annotated[
+        bool, typer.Option(help="Estimate the mesh's metric scale with the pose.")
+    ] = False,
+    symmetry: Annotated[
+        str | None,
+        typer.Option(help="none | continuous | n-fold:N about the mesh z; default: the spec's."),
+    ] = None,
+) -> None:
+    """Estimate the object's pose X_CO (and scale) from one RGB-D observation; write JSON."""
+    import json
+
+    import cv2
+
+    from omnidex_drake.perception import estimate_object_pose, load_depth_png, load_intrinsics
+
+    if (object_name is None) == (mesh is None):
+        raise ValueError("give exactly one of --object or --mesh")
+    K = load_intrinsics(intrinsics)
+    image = cv2.imread(str(rgb), cv2.IMREAD_UNCHANGED)
+    if image is None:
+        raise ValueError(f"{rgb}: not a readable image")
+    K.check_image(image, "colour image")
+    d = load_depth_png(depth, intrinsics=K)
+    m = None
+    if mask is not None:
+        raw = cv2.imread(str(mask), cv2.IMREAD_UNCHANGED)
+        if raw is None:
+            raise ValueError(f"{mask}: not a readable image")
+        m = (raw[..., 0] if raw.ndim == 3 else raw) > 0
+    if object_name is not None:
+        from omnidex_drake.objects import load_object_spec
+        from omnidex_drake.objects.visual_mesh import object_mesh
+
+        the_mesh, sym = object_mesh(object_name), load_object_spec(object_name).symmetry
+    else:
+        the_mesh, sym = mesh, "none"
+    estimate = estimate_object_pose(
+        depth=d,
+        intrinsics=K,
+        mesh=the_mesh,
+        mask=m,
+        symmetry=symmetry or sym,
+        estimate_scale=scale,
+    )
+    result = {"object": object_name or str(mesh), **estimate.to_json_dict()}
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=2))
+    p = estimate.X_CO.translation()
+    console.print(
+        f"X_CO translation [{p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}] m, scale {estimate.scale:.3f} "
+        f"(initial {estimate.scale_initial:.3f}), fitness {estimate.fitness:.2f}, "
+        f"{sum(estimate.timings_s.values()):.2f} s → {out}"
+    )
 
 
 @app.command("list")

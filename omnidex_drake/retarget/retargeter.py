@@ -12,17 +12,10 @@ other bounds for named links (a squeeze lets the fingers press in while the palm
 a pre-grasp keeps the fingertip links far out). The wrist may also be held, or held but free
 to back away along the palm normal.
 
-The default solver ("SQP") is a trust-region sequential quadratic program with the exact
-Gauss-Newton Hessian of the fingertip cost: at each iterate the plant's C++ kinematics give the
-residuals and their Jacobians, SceneGraph gives every hand-object/table geometry pair within
-``influence_distance`` with its witness points, each pair becomes one linearised distance
-constraint, and the quadratic program (with the joint limits and the trust region as bounds) is
-a Drake ``MathematicalProgram`` solved by Clarabel; steps are accepted on an L1 merit function
-whose penalty grows tenfold whenever a step would leave a violation in place (a steering rule:
-the fit never trades a penetration for fingertip cost), and a held wrist that may back off
-starts backed off all the way when its start violates a bound. It
-converges in a few tens of iterations where a quasi-Newton NLP solver needs hundreds of
-evaluations. The Drake ``InverseKinematics`` program of the same problem (SNOPT, IPOPT or NLopt,
+The default solver ("SQP", ``retarget/sqp.py``) is a trust-region sequential quadratic program
+over exactly these unknowns, with every hand-object/table geometry pair within reach as a
+linearised signed-distance constraint; it converges in a few tens of iterations where a
+quasi-Newton NLP solver needs hundreds of evaluations. The Drake ``InverseKinematics`` program of the same problem (SNOPT, IPOPT or NLopt,
 with ``AddMinimumDistanceLowerBoundConstraint`` or per-pair distance constraints) is the
 fallback, or the first solver when configured. Whatever solved it, the reported signed
 distance is measured directly. The scene is O = world: the catalogue object welded at the
