@@ -15,9 +15,10 @@ to back away along the palm normal.
 The default solver ("SQP", ``retarget/sqp.py``) is a trust-region sequential quadratic program
 over exactly these unknowns, with every hand-object/table geometry pair within reach as a
 linearised signed-distance constraint; it converges in a few tens of iterations where a
-quasi-Newton NLP solver needs hundreds of evaluations. The Drake ``InverseKinematics`` program of the same problem (SNOPT, IPOPT or NLopt,
-with ``AddMinimumDistanceLowerBoundConstraint`` or per-pair distance constraints) is the
-fallback, or the first solver when configured. Whatever solved it, the reported signed
+quasi-Newton NLP solver needs hundreds of evaluations. The Drake ``InverseKinematics``
+program of the same problem (SNOPT, IPOPT or NLopt, with
+``AddMinimumDistanceLowerBoundConstraint`` or per-pair distance constraints) is the fallback,
+or the first solver when configured. Whatever solved it, the reported signed
 distance is measured directly. The scene is O = world: the catalogue object welded at the
 origin (its frame sits on its support surface) and the table top at z = 0 under it.
 """
