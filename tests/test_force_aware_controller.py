@@ -173,6 +173,25 @@ def test_hold_at_command_keeps_the_last_command():
         make(hold_at="somewhere")
 
 
+def test_a_lock_holds_the_command_of_the_moment_the_force_reached_its_target():
+    """With a dwell, the finger locks only after its force stayed up for it; what it holds is
+    the command of the moment its force first reached the target, not the one the closing had
+    reached by the lock (which would press on past the target through the dwell)."""
+    c, sim, ctx = make(hold_at="command", lock_dwell=0.05)
+    set_inputs(c, ctx, phase=Phase.CLOSE)
+    sim.AdvanceTo(0.3)
+    set_inputs(c, ctx, f=[2.5, 0.0])
+    sim.AdvanceTo(0.305)  # the first update that sees the force
+    at_contact = out(c, ctx)
+    sim.AdvanceTo(0.36)  # 5 updates above the target: locked
+    assert out(c, ctx, "locked") == pytest.approx([1.0, 0.0])
+    sim.AdvanceTo(0.5)
+    q = out(c, ctx)
+    assert q[:2] == pytest.approx(at_contact[:2], abs=0.011)  # within one update's step
+    assert np.all(np.abs(q[:2] - Q_PRE[:2]) < np.abs(at_contact[:2] - Q_PRE[:2]) + 0.011)
+    assert q[2] < at_contact[2] - 0.1  # the other finger kept closing
+
+
 def test_a_force_spike_shorter_than_the_dwell_does_not_lock():
     c, sim, ctx = make(lock_dwell=0.05)
     set_inputs(c, ctx, phase=Phase.CLOSE)

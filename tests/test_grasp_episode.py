@@ -161,3 +161,21 @@ def test_a_retargeted_human_grasp_lifts_and_holds_the_can(tmp_path):
     # the force-aware closing locked the thumb and most fingers at their targets
     assert "thumb" in outcome.locked_fingers and len(outcome.locked_fingers) >= 3
     assert (tmp_path / "forces.png").exists() and (tmp_path / "outcome.json").exists()
+
+
+@pytest.mark.slow
+def test_shadow_lifts_the_paper_cup_intact_where_open_loop_crushes_it():
+    """A retargeted offline human grasp of the paper cup (3 N) on the Shadow hand: under force
+    feedback every finger locks near its 1 N target and the cup is lifted 8 cm or more and
+    held 2 s intact; open-loop closing to the same q_squeeze exceeds the limit."""
+    from omnidex_drake.generation.offline_grasp import offline_robot_grasp
+
+    grasp = offline_robot_grasp(hand="shadow", object_name="paper_cup", squeeze_offset=0.02).grasp
+    s = demo_scenario("shadow", "paper_cup")
+    aware = run_grasp(scenario=s, grasp=grasp, config=GraspRunConfig(force_feedback=True))
+    assert aware.success and not aware.damage, aware.failure
+    assert aware.lift_height_m >= 0.08 and aware.slip_m < 0.02
+    assert aware.phase_times_s["DONE"] - aware.phase_times_s["HOLD"] >= 2.0 - 1e-6
+    assert max(aware.max_finger_force_N.values()) < 3.0
+    blind = run_grasp(scenario=s, grasp=grasp, config=GraspRunConfig(force_feedback=False))
+    assert blind.damage and max(blind.max_finger_force_N.values()) > 3.0

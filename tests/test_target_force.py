@@ -9,8 +9,8 @@ from omnidex_drake.objects import load_object_spec
 def test_balances_the_weight_with_the_safety_factor():
     can = load_object_spec("can")
     f = physics_target_force(mass_kg=can.mass_kg, friction=can.friction, num_contacts=5)
-    # n·μ·F = s·m·g with s = 2
-    assert 5 * can.friction * f == pytest.approx(2.0 * can.mass_kg * 9.80665)
+    # n·μ·F = s·m·g with s = 3
+    assert 5 * can.friction * f == pytest.approx(3.0 * can.mass_kg * 9.80665)
 
 
 def test_floor_and_fragility_cap():

@@ -23,8 +23,11 @@ class TargetForceConfig:
     """Settings of the physics default."""
 
     # Multiplier on the force that just balances the weight (lift acceleration, off-centre
-    # mass, model error).
-    safety_factor: float = 2.0
+    # mass, model error, contacts that do not all oppose). 3: once a locked finger holds the
+    # command of the moment its force reached the target (no squeeze added during the lock's
+    # dwell), 2 let the retargeted Inspire grasp of the can slip out during the lift in
+    # simulation, and 3 and 4 both held it (tests/test_grasp_episode.py).
+    safety_factor: float = 3.0
     # Smallest target (N): below this a fingertip force reading is mostly noise.
     min_force_N: float = 1.0
     # Fraction of a fragile object's limit the target may reach.

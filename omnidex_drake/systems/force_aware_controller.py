@@ -10,8 +10,9 @@ Per finger, once ``force_measured`` has stayed ≥ F_target for ``lock_dwell`` (
 does not count), the finger locks: its actuators' current positions, clamped to the
 q_pre–q_squeeze segment, become its held target for the rest of the grasp.
 
-"Current position" is, by ``hold_at``, the actuators' current command ("command", the default)
-or their measured position ("measured", the literal Eq. 3). The two agree on a stiff,
+"Current position" is, by ``hold_at``, the actuators' command at the moment the force first
+reached the target ("command", the default: the closing during the dwell adds no squeeze) or
+their measured position when the finger locks ("measured", the literal Eq. 3). The two agree on a stiff,
 non-backdrivable hand like the Inspire, whose lead screws keep the finger, and so its force,
 where it stopped. Under a PD servo the gap between command and measurement is what presses;
 holding the measurement lets the finger relax and the grip force fall off, so "command" is the
@@ -206,13 +207,18 @@ class ForceAwareHandController(LeafSystem):
                 force = self._force_measured.Eval(context)
                 if not np.all(np.isfinite(force)):
                     raise ValueError(f"hand.force_measured contains NaN or infinity: {force}")
-                current = self._position_measured.Eval(context) if self._hold_measured else last
                 # a finger locks once its force has stayed at or above its target for the dwell
-                # (an impact spike as it hits the object does not count)
+                # (an impact spike as it hits the object does not count); "command" holds the
+                # command of the moment the force first reached the target (the dwell's start),
+                # so the closing during the dwell adds no squeeze
                 above = np.where(force >= self._target, above + 1.0, 0.0)
+                for f in np.flatnonzero(~locked & (above == 1.0)):
+                    held[self._members[f]] = last[self._members[f]]
+                measured = self._position_measured.Eval(context) if self._hold_measured else None
                 for f in np.flatnonzero(~locked & (above >= self._dwell)):
                     m = self._members[f]
-                    held[m] = current[m]  # paper Eq. 3: the current position becomes the target
+                    if measured is not None:  # paper Eq. 3, literally
+                        held[m] = measured[m]
                     locked[f] = True
             s = min(1.0, s + self._rate)
             cmd = self._reference(s)
