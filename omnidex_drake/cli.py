@@ -424,7 +424,7 @@ def perceive(
     console.print(
         f"X_CO translation [{p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}] m, scale {estimate.scale:.3f} "
         f"(initial {estimate.scale_initial:.3f}), fitness {estimate.fitness:.2f}, "
-        f"{sum(estimate.timings_s.values()):.2f} s → {out}"
+        f"{estimate.timings_s['total']:.2f} s → {out}"
     )
 
 

@@ -12,11 +12,11 @@ q_pre–q_squeeze segment, become its held target for the rest of the grasp.
 
 "Current position" is, by ``hold_at``, the actuators' command at the moment the force first
 reached the target ("command", the default: the closing during the dwell adds no squeeze) or
-their measured position when the finger locks ("measured", the literal Eq. 3). The two agree on a stiff,
-non-backdrivable hand like the Inspire, whose lead screws keep the finger, and so its force,
-where it stopped. Under a PD servo the gap between command and measurement is what presses;
-holding the measurement lets the finger relax and the grip force fall off, so "command" is the
-faithful choice for the simulated hand too.
+their measured position when the finger locks ("measured", the literal Eq. 3). The two agree
+on a stiff, non-backdrivable hand like the Inspire, whose lead screws keep the finger, and so
+its force, where it stopped. Under a PD servo the gap between command and measurement is
+what presses; holding the measurement lets the finger relax and the grip force fall off, so
+"command" is the faithful choice for the simulated hand too.
 
 During the ADVANCE (mode PRESHAPE) the hand holds q_pre, unless a preshape schedule is given
 (``preshape_times``, ``preshape_fraction``: the share b ∈ [0, 1] of the way q_pre → q_grasp at
