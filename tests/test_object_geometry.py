@@ -56,3 +56,18 @@ def test_bad_input_is_named(can, tmp_path):
         ObjectGeometry(object_mesh=tmp_path / "missing.obj")
     with pytest.raises(ValueError, match="3 finite numbers"):
         can.nearest([np.nan, 0.0, 0.0])
+
+
+def test_visual_mesh_matches_the_collision_geometry_and_refuses_unknown_names():
+    from omnidex_drake.objects.visual_mesh import object_mesh
+
+    for name in ("can", "mug", "bottle"):
+        mesh = object_mesh(name)
+        lo, hi = ObjectGeometry(object_name=name).bounding_box()
+        assert len(mesh.faces) > 0
+        np.testing.assert_allclose(mesh.bounds, [lo, hi], atol=0.004)  # visual ≈ collision
+    mesh = object_mesh("can")
+    mesh.apply_translation([1.0, 0.0, 0.0])  # a copy: the cached mesh is untouched
+    assert object_mesh("can").bounds[0][0] < 0.0
+    with pytest.raises(ValueError, match="unknown object"):
+        object_mesh("anvil")
