@@ -179,3 +179,27 @@ def test_shadow_lifts_the_paper_cup_intact_where_open_loop_crushes_it():
     assert max(aware.max_finger_force_N.values()) < 3.0
     blind = run_grasp(scenario=s, grasp=grasp, config=GraspRunConfig(force_feedback=False))
     assert blind.damage and max(blind.max_finger_force_N.values()) > 3.0
+
+
+def test_unknown_or_bad_finger_force_limits_are_refused(inspire_can):
+    s, g = inspire_can
+    with pytest.raises(GraspInputError, match="force_limit_N names unknown fingers"):
+        run_grasp(scenario=s, grasp=g, config=GraspRunConfig(force_limit_N={"sixth": 5.0}))
+    with pytest.raises(GraspInputError, match="force limit of index must be positive"):
+        run_grasp(scenario=s, grasp=g, config=GraspRunConfig(force_limit_N={"index": -1.0}))
+
+
+@pytest.mark.slow
+def test_leap_lifts_the_can_under_force_feedback_with_a_higher_current_limit():
+    """The Leap's default 3 N ceiling (the API's default Goal Current) caps F_target too low
+    to hold the can; at 8 N per finger (about 0.75 N·m, under the XC330's 0.93 N·m stall,
+    hands/specs/leap.yaml) the retargeted offline grasp lifts it 8 cm or more and holds it."""
+    from omnidex_drake.generation.offline_grasp import offline_robot_grasp
+
+    grasp = offline_robot_grasp(hand="leap", object_name="can", squeeze_offset=0.02).grasp
+    config = GraspRunConfig(force_limit_N={f: 8.0 for f in ("thumb", "index", "middle", "ring")})
+    outcome = run_grasp(scenario=demo_scenario("leap", "can"), grasp=grasp, config=config)
+    assert outcome.success, outcome.failure
+    assert outcome.lift_height_m >= 0.08 and outcome.slip_m < 0.02
+    assert outcome.phase_times_s["DONE"] - outcome.phase_times_s["HOLD"] >= 2.0 - 1e-6
+    assert max(outcome.target_force_N.values()) > 3.0  # the ceiling no longer caps it at 3 N

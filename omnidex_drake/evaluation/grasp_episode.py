@@ -88,6 +88,10 @@ class GraspRunConfig:
     target_force_N: dict[str, float] = dc.field(default_factory=dict)
     # The physics default of the target force.
     target_force: TargetForceConfig = dc.field(default_factory=TargetForceConfig)
+    # Per-finger force ceiling (N) of the hand's own servo (the station's hand.force_limit;
+    # Inspire FORCE_SET, Leap Goal Current), overriding the spec's default_force_limit; it
+    # also caps F_target. Empty = the spec's defaults.
+    force_limit_N: dict[str, float] = dc.field(default_factory=dict)
     # Arm planning (pre-grasp distance, lift height, tolerances).
     planning: PlanningConfig = dc.field(default_factory=PlanningConfig)
     # Phase timing and thresholds.
@@ -189,10 +193,7 @@ def target_forces(
             f"the {spec.name} hand's fingers are {fingers}"
         )
     obj = object_spec or load_object_spec(grasp.object)
-    ceiling = {
-        f: min((a.default_force_limit for a in spec.actuators if a.finger == f), default=np.inf)
-        for f in fingers
-    }
+    ceiling = finger_force_limits(spec=spec, config=config)
     forces = {}
     for f in fingers:
         if f in config.target_force_N:
@@ -209,6 +210,28 @@ def target_forces(
         if not (np.isfinite(forces[f]) and forces[f] > 0):
             raise GraspInputError(f"target force of {f} must be positive, got {forces[f]}")
     return forces
+
+
+def finger_force_limits(*, spec, config: GraspRunConfig) -> dict[str, float]:
+    """The force ceiling (N) per finger: the config's override, else the smallest
+    ``default_force_limit`` of the finger's actuators."""
+    unknown = set(config.force_limit_N) - set(spec.finger_names)
+    if unknown:
+        raise GraspInputError(
+            f"force_limit_N names unknown fingers {sorted(unknown)}; "
+            f"the {spec.name} hand's fingers are {spec.finger_names}"
+        )
+    limits = {}
+    for f in spec.finger_names:
+        if f in config.force_limit_N:
+            limits[f] = float(config.force_limit_N[f])
+            if not (np.isfinite(limits[f]) and limits[f] > 0):
+                raise GraspInputError(f"force limit of {f} must be positive, got {limits[f]}")
+        else:
+            limits[f] = min(
+                (a.default_force_limit for a in spec.actuators if a.finger == f), default=np.inf
+            )
+    return limits
 
 
 def _min_hand_object_distance(station, station_context, plant, hand, obj) -> float | None:
@@ -477,7 +500,10 @@ def build_execution_diagram(
             config=config.sequencer,
         ),
     )
-    limits = np.array([x.default_force_limit for x in spec.actuators])
+    finger_force_limits(spec=spec, config=config)  # checks the override
+    limits = np.array(
+        [config.force_limit_N.get(a.finger, a.default_force_limit) for a in spec.actuators]
+    )
     limit_source = builder.AddNamedSystem("hand_force_limit", ConstantVectorSource(limits))
     builder.Connect(sequencer.GetOutputPort("arm_position"), station.GetInputPort(f"{a}.position"))
     builder.Connect(sequencer.GetOutputPort("phase"), controller.GetInputPort("phase"))
