@@ -10,8 +10,6 @@ point the palm heads for is the centre of the object's (or a part's) bounding bo
 
 import dataclasses as dc
 
-import numpy as np
-
 from omnidex_drake.generation.grasp_proposer import (
     HumanGraspProposal,
     HumanGraspProposer,
@@ -67,6 +65,4 @@ def offline_robot_grasp(
             f"retargeting: {result.status} (min distance {1000 * result.min_distance_m:.1f} mm)"
         )
     grasp = grasp_poses(retargeter, result, object_name=object_name, squeeze_offset=squeeze_offset)
-    if not np.all(np.isfinite(grasp.q_squeeze)):
-        raise OfflineGraspError("grasp poses: non-finite joint values")
     return OfflineGrasp(grasp=grasp, proposal=proposal)

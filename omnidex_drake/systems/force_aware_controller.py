@@ -198,7 +198,8 @@ class ForceAwareHandController(LeafSystem):
             cmd = self._q_pre
         elif mode is HandMode.PRESHAPE:
             locked[:], above[:] = False, 0.0
-            s = float(np.interp(elapsed, *self._preshape)) * self._s_grasp_or_whole()
+            # the progress at which the reference reaches q_grasp, times the schedule's share
+            s = float(np.interp(elapsed, *self._preshape)) * float(np.clip(self._s_grasp, 0, 1))
             cmd = self._reference(s)
         elif mode is HandMode.FREEZE:
             cmd = last
@@ -229,13 +230,6 @@ class ForceAwareHandController(LeafSystem):
             cmd = np.clip(cmd, self._seg_lo, self._seg_hi)
         x = np.concatenate([[s, float(mode)], locked.astype(float), held, cmd, above, [elapsed]])
         discrete_state.set_value(int(self._state), x)
-
-    def _s_grasp_or_whole(self) -> float:
-        """The closing progress at which the reference reaches q_grasp (1 when q_grasp lies
-        at an end of the closing)."""
-        if self._s_grasp <= 0.0 or self._s_grasp >= 1.0:
-            return 1.0 if self._s_grasp >= 1.0 else 0.0
-        return self._s_grasp
 
     def _reference(self, s: float) -> np.ndarray:
         """The closing reference at progress s: linear q_pre → q_squeeze, or piecewise linear
