@@ -301,8 +301,19 @@ def grasp(
         bool, typer.Option(help="After the hold, push the object along ±x, ±y, ±z.")
     ] = False,
     recording: Annotated[bool, typer.Option(help="Write the Meshcat recording.html.")] = True,
+    hardware: Annotated[
+        bool,
+        typer.Option(
+            help="Run on the scenario's hardware drivers in real time (needs --scenario with "
+            "drivers, e.g. diagrams/hil.yaml; emulate: true drivers start their emulators)."
+        ),
+    ] = False,
 ) -> None:
-    """Execute a robot grasp in simulation: approach, close under force control, lift, hold."""
+    """Execute a robot grasp in simulation (or --hardware on the drivers): approach, close
+    under force control, lift, hold."""
+    if hardware:
+        _hardware_grasp(grasp_file=grasp_file, out=out, scenario=scenario, force=force)
+        return
     from pydrake.common.schema import Transform
     from pydrake.math import RigidTransform, RollPitchYaw
 
@@ -356,6 +367,27 @@ def grasp(
         out_dir=out,
         meshcat=meshcat,
         progress=True,
+    )
+    for line in outcome.summary_lines():
+        console.print(line)
+    for key, name in outcome.files.items():
+        console.print(f"  {key}: {out / name}")
+    if not outcome.success:
+        raise typer.Exit(code=1)
+
+
+def _hardware_grasp(*, grasp_file: Path, out: Path, scenario: Path | None, force: bool) -> None:
+    from omnidex_drake.evaluation.grasp_episode import GraspRunConfig
+    from omnidex_drake.evaluation.hardware_grasp import HARDWARE_RUN_CONFIG, run_hardware_grasp
+    from omnidex_drake.retarget.robot_grasp import RobotGrasp
+
+    if scenario is None:
+        raise ScenarioError("--hardware needs --scenario FILE with drivers (see diagrams/hil.yaml)")
+    robot_grasp = RobotGrasp.load(grasp_file)
+    s = load_scenario(filename=scenario)
+    config = GraspRunConfig(**{**HARDWARE_RUN_CONFIG, "force_feedback": force})
+    outcome = run_hardware_grasp(
+        scenario=s, grasp=robot_grasp, config=config, out_dir=out, progress=True
     )
     for line in outcome.summary_lines():
         console.print(line)

@@ -43,6 +43,7 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput, VectorLogSink
 from rich.progress import Progress
 
+from omnidex_drake.arms import load_arm_spec
 from omnidex_drake.evaluation.contact_parts import hand_contacts_by_part
 from omnidex_drake.evaluation.outcome import SLIP_LIMIT_M, DisturbanceResult, GraspOutcome
 from omnidex_drake.generation import TargetForceConfig, physics_target_force
@@ -119,7 +120,9 @@ class GraspRunConfig:
     failure_tail: float = 0.5
 
 
-def _check_grasp(grasp: RobotGrasp, scenario: Scenario) -> None:
+def check_grasp(grasp: RobotGrasp, scenario: Scenario) -> None:
+    """Raises ``GraspInputError`` when ``grasp`` does not fit the scenario's hand (another
+    hand, unknown joints, non-finite values, a malformed X_OH) or the scenario has no object."""
     spec = load_hand_spec(scenario.hand.model)
     if grasp.hand != spec.name:
         raise GraspInputError(
@@ -177,6 +180,7 @@ def episode_scenario(
     s.arm.initial_position, s.arm.initial_configuration = [], start_configuration
     s.hand.initial_position = [float(v) for v in grasp.actuators_pre]
     if not keep_cameras:  # the execution reads no image; rendering would dominate its time
+        s.drivers = {k: v for k, v in s.drivers.items() if k not in s.cameras}
         s.cameras = {}
     s.validate()
     return s, target
@@ -272,28 +276,35 @@ def _min_hand_object_distance(station, station_context, plant, hand, obj) -> flo
     return best
 
 
-def run_grasp(
+@dc.dataclass
+class EpisodePlan:
+    """What ``plan_episode`` decided: the episode's scenario, the object poses, the arm
+    motion (None when no plan was found, with ``failure`` saying why) and the outcome fields
+    known before any motion."""
+
+    scenario: Scenario
+    X_WO: RigidTransform
+    motion: object  # planning.GraspMotion | None
+    failure: str
+    forces: dict[str, float]
+    base: dict
+    obj_spec: ObjectSpec
+
+
+def plan_episode(
     *,
     scenario: Scenario,
     grasp: RobotGrasp,
-    config: GraspRunConfig | None = None,
-    out_dir: Path | None = None,
-    meshcat: Meshcat | None = None,
-    progress: bool = False,
-    monitor=None,
+    config: GraspRunConfig,
     X_WO_planned: RigidTransform | None = None,
-) -> GraspOutcome:
-    """Executes ``grasp`` on the scenario's target object (module docstring).
-
-    ``X_WO_planned`` is the object pose the arm plans with, e.g. the perceived one
-    (X_WC · X_CO from a depth image): the hand goes to X_WO_planned · X_OH while the object is
-    where the scenario puts it. Default: the true pose.
-
-    ``monitor``, if given, is called as ``monitor(root_context, station, phase)`` every 50 ms
-    of simulated time (custom metrics, debugging)."""
-    config = config or GraspRunConfig()
+    q_arm_current: np.ndarray | None = None,
+) -> EpisodePlan:
+    """Checks the grasp against the scenario and plans the arm motion (module docstring),
+    from ``q_arm_current`` (e.g. the arm's measured joints on hardware) or from
+    ``config.start_configuration``. Raises ``GraspInputError`` for bad input; an infeasible
+    plan is an ``EpisodePlan`` without motion."""
     scenario.validate()
-    _check_grasp(grasp, scenario)
+    check_grasp(grasp, scenario)
     obj_spec = load_object_spec(_target_model(scenario))
     if grasp.object != obj_spec.name:
         raise GraspInputError(
@@ -308,6 +319,11 @@ def run_grasp(
         start_configuration=config.start_configuration,
         keep_cameras=config.cameras,
     )
+    if q_arm_current is not None:
+        q = np.asarray(q_arm_current, float)
+        if q.shape != (len(load_arm_spec(s.arm.model).joints),) or not np.all(np.isfinite(q)):
+            raise GraspInputError(f"q_arm_current: not a finite arm configuration: {q.tolist()}")
+        s.arm.initial_position = q.tolist()
 
     t_plan = time.perf_counter()
     planning = PlanningPlant(scenario=s)
@@ -354,26 +370,58 @@ def run_grasp(
         failure = f"ik_infeasible: {tried[0]}" + (
             f" (and {len(tried) - 1} symmetric alternatives)" if len(tried) > 1 else ""
         )
-    planning_time = time.perf_counter() - t_plan
     base = dict(
         hand=spec.name,
         object=grasp.object,
         force_feedback=config.force_feedback,
         target_force_N=forces,
         fragility_limit_N=obj_spec.fragility_limit_N,
-        planning_time_s=planning_time,
+        planning_time_s=time.perf_counter() - t_plan,
         advance_min_distance_m=None if motion is None else motion.advance_min_distance,
         planned_object_error=[
             round(v, 6) for v in pose_error(X_WO_plan, X_WO, symmetry=obj_spec.symmetry)
         ],
     )
-    if motion is None:  # no motion at all
+    return EpisodePlan(
+        scenario=s,
+        X_WO=X_WO,
+        motion=motion,
+        failure=failure,
+        forces=forces,
+        base=base,
+        obj_spec=obj_spec,
+    )
+
+
+def run_grasp(
+    *,
+    scenario: Scenario,
+    grasp: RobotGrasp,
+    config: GraspRunConfig | None = None,
+    out_dir: Path | None = None,
+    meshcat: Meshcat | None = None,
+    progress: bool = False,
+    monitor=None,
+    X_WO_planned: RigidTransform | None = None,
+) -> GraspOutcome:
+    """Executes ``grasp`` on the scenario's target object (module docstring).
+
+    ``X_WO_planned`` is the object pose the arm plans with, e.g. the perceived one
+    (X_WC · X_CO from a depth image): the hand goes to X_WO_planned · X_OH while the object is
+    where the scenario puts it. Default: the true pose.
+
+    ``monitor``, if given, is called as ``monitor(root_context, station, phase)`` every 50 ms
+    of simulated time (custom metrics, debugging)."""
+    config = config or GraspRunConfig()
+    plan = plan_episode(scenario=scenario, grasp=grasp, config=config, X_WO_planned=X_WO_planned)
+    spec = load_hand_spec(scenario.hand.model)
+    if plan.motion is None:  # no motion at all
         outcome = GraspOutcome(
             success=False,
-            failure=failure,
+            failure=plan.failure,
             final_phase=Phase.FAILED_IK.name,
             phase_times_s={Phase.FAILED_IK.name: 0.0},
-            object_position_at_phase_m={Phase.FAILED_IK.name: _rounded(X_WO.translation())},
+            object_position_at_phase_m={Phase.FAILED_IK.name: _rounded(plan.X_WO.translation())},
             object_in_hand_at_phase_m={},
             lift_height_m=0.0,
             slip_m=0.0,
@@ -385,7 +433,7 @@ def run_grasp(
             sim_time_s=0.0,
             wall_time_s=0.0,
             real_time_factor=0.0,
-            **base,
+            **plan.base,
         )
         if out_dir is not None:
             Path(out_dir).mkdir(parents=True, exist_ok=True)
@@ -393,13 +441,13 @@ def run_grasp(
             outcome.save(Path(out_dir) / "outcome.json")
         return outcome
     return _simulate(
-        scenario=s,
+        scenario=plan.scenario,
         grasp=grasp,
-        obj_spec=obj_spec,
-        motion=motion,
-        forces=forces,
+        obj_spec=plan.obj_spec,
+        motion=plan.motion,
+        forces=plan.forces,
         config=config,
-        base=base,
+        base=plan.base,
         out_dir=out_dir,
         meshcat=meshcat,
         progress=progress,
@@ -433,8 +481,8 @@ def symmetric_grasp_poses(
     return sorted(poses, key=lambda X: -float(X.rotation().matrix()[:, 2] @ radial))
 
 
-def _preshape_schedule(motion) -> tuple[np.ndarray, np.ndarray] | None:
-    """(advance waypoint times, the hand's share of q_pre → q_grasp there), or None when the
+def preshape_schedule(motion) -> tuple[np.ndarray, np.ndarray] | None:
+    """The hand controller's preshape schedule of a planned motion: (advance waypoint times, the hand's share of q_pre → q_grasp there), or None when the
     hand holds q_pre through the advance."""
     share = motion.advance_hand_fraction
     if share is None or not np.any(share > 0):
@@ -476,18 +524,25 @@ def build_execution_diagram(
     config: GraspRunConfig,
     meshcat: Meshcat | None = None,
     preshape: tuple[np.ndarray, np.ndarray] | None = None,
+    station: Diagram | None = None,
 ) -> ExecutionDiagram:
     """Station + sequencer + force-aware hand controller + loggers (module docstring's
     picture). ``segments`` are the arm trajectories ("approach", "advance", "lift"); None
     builds the same diagram with no plan (the sequencer starts in FAILED_IK). ``preshape``:
-    (times after the advance began, share of q_pre → q_grasp) for the hand controller."""
+    (times after the advance began, share of q_pre → q_grasp) for the hand controller.
+    ``station``: a station already built (e.g. ``make_station(scenario, hardware=True)``);
+    default: the simulated one of ``scenario``."""
     spec = load_hand_spec(scenario.hand.model)
     a, h = scenario.arm.name, scenario.hand.name
     builder = DiagramBuilder()
-    station = builder.AddNamedSystem("station", make_station(scenario, meshcat=meshcat))
-    plant = station_plant(station)
-    hand = plant.GetModelInstanceByName(h)
-    lower, upper = hand_joint_limits(plant, hand, spec)
+    if station is None:
+        station = make_station(scenario, meshcat=meshcat)
+    station = builder.AddNamedSystem("station", station)
+    if hasattr(station, "hand_limits"):  # the hardware station: the driver's limits
+        lower, upper = station.hand_limits
+    else:
+        plant = station_plant(station)
+        lower, upper = hand_joint_limits(plant, plant.GetModelInstanceByName(h), spec)
     fingers = spec.finger_names
     q_pre = np.asarray(grasp.actuators_pre, float)
     controller = builder.AddNamedSystem(
@@ -576,7 +631,7 @@ def _simulate(
         forces=forces,
         config=config,
         meshcat=meshcat,
-        preshape=_preshape_schedule(motion),
+        preshape=preshape_schedule(motion),
     )
     diagram, station = parts.diagram, parts.station
     controller, sequencer = parts.controller, parts.sequencer

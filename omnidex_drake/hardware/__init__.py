@@ -4,10 +4,14 @@ The Inspire FTP hand: its register map and conversions (``inspire_registers``), 
 (``inspire_protocol``: RS485 register frames, Modbus mapping, CAN IDs), transports and the
 ``InspireHand`` driver (``inspire_transports``: pyserial, pymodbus RTU and TCP, python-can), and
 an emulated hand that speaks all of them on pseudo-terminals, loopback TCP and a virtual CAN
-bus (``inspire_emulator``). Facts: ``shared/reference/models_and_hardware.md`` §1.4 and §7.
+bus (``inspire_emulator``). The Kinova Gen3 through the Kortex API or emulated
+(``kinova_system``, ``arm_emulator``). The RealSense D455 through pyrealsense2, or recorded
+frames (``realsense``), behind the station's camera ports (``camera_driver``). The standard HIL
+grasp (``hil``). Facts: ``shared/reference/models_and_hardware.md`` §1.4, §5.3, §6 and §7.
 """
 
 from omnidex_drake.hardware.arm_emulator import EmulatedGen3, EmulatedGen3Config, arm_joint_limits
+from omnidex_drake.hardware.camera_driver import CameraDriverConfig, CameraDriverSystem
 from omnidex_drake.hardware.hil import FAULTS, HilConfig, HilOutcome, run_hil_grasp
 from omnidex_drake.hardware.inspire_emulator import (
     EmulatedHand,
@@ -64,8 +68,32 @@ from omnidex_drake.hardware.kinova_system import (
     KortexArm,
     KortexArmConfig,
 )
+from omnidex_drake.hardware.realsense import (
+    REALSENSE_INSTALL,
+    CameraError,
+    CameraFrame,
+    RealSenseCamera,
+    RealSenseConfig,
+    RecordedFrames,
+    RecordedFramesConfig,
+    load_recorded_frames,
+    record_frames_from_scenario,
+    save_recorded_frames,
+)
 
 __all__ = [
+    "REALSENSE_INSTALL",
+    "CameraDriverConfig",
+    "CameraDriverSystem",
+    "CameraError",
+    "CameraFrame",
+    "RealSenseCamera",
+    "RealSenseConfig",
+    "RecordedFrames",
+    "RecordedFramesConfig",
+    "load_recorded_frames",
+    "record_frames_from_scenario",
+    "save_recorded_frames",
     "FAULTS",
     "HilConfig",
     "HilOutcome",

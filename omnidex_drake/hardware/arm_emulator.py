@@ -28,6 +28,8 @@ class EmulatedGen3Config:
     arm: str = "gen3_7dof"
     # The named configuration the arm starts in.
     initial_configuration: str = "home"
+    # Initial joint positions (rad), one per joint; overrides initial_configuration.
+    initial_position: list[float] = dc.field(default_factory=list)
     # Share of the URDF velocity limit the emulated servo uses (the Gen3 high-level joint
     # speed limit is below the hardware limit).
     velocity_scale: float = 1.0
@@ -63,7 +65,16 @@ class EmulatedGen3:
         self.velocity_limit = vmax * self.config.velocity_scale
         self._clock = clock
         self._lock = threading.Lock()
-        self._q = np.asarray(spec.configuration(self.config.initial_configuration), float)
+        if self.config.initial_position:
+            q0 = np.asarray(self.config.initial_position, float)
+            if q0.shape != (len(self.joint_names),) or not np.all(np.isfinite(q0)):
+                raise ValueError(
+                    f"initial_position needs {len(self.joint_names)} finite values, got "
+                    f"{self.config.initial_position}"
+                )
+            self._q = np.clip(q0, self.lower, self.upper)
+        else:
+            self._q = np.asarray(spec.configuration(self.config.initial_configuration), float)
         self._target = self._q.copy()
         self._v = np.zeros_like(self._q)
         self._t = clock()

@@ -804,6 +804,22 @@ class InspireEmulator:
                     out.append(((a - reg.address) // reg.element_size, value))
         return out
 
+    def commands_beyond_limits(self, *, ceiling_raw: tuple[int, ...] = ()) -> int:
+        """How many ANGLE_SET and FORCE_SET elements the emulator received (every write it
+        logged, applied or not) lay outside their register's range, or, for FORCE_SET, above
+        ``ceiling_raw`` (grams per element, device order; empty = the range only)."""
+        angle = register(name="ANGLE_SET")
+        force = register(name="FORCE_SET")
+        bad = sum(
+            1
+            for _, v in self.written_values(name="ANGLE_SET")
+            if not angle.minimum <= v <= angle.maximum
+        )
+        for i, v in self.written_values(name="FORCE_SET"):
+            hi = min(force.maximum, ceiling_raw[i]) if 0 <= i < len(ceiling_raw) else force.maximum
+            bad += int(not force.minimum <= v <= hi)
+        return bad
+
     def _take_fault(self, transport: str) -> _Injection | None:
         with self._lock:
             for inj in self._faults:

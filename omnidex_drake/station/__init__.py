@@ -1,5 +1,12 @@
-"""The station: the scenario description and the Diagram built from it."""
+"""The station: the scenario description and the Diagram built from it (simulated, or on the
+scenario's hardware drivers)."""
 
+from omnidex_drake.station.drivers import (
+    InspireHandDriver,
+    KinovaArmDriver,
+    RealSenseDriver,
+    RecordedFramesDriver,
+)
 from omnidex_drake.station.scenario import (
     ArmConfig,
     HandConfig,
@@ -22,6 +29,10 @@ from omnidex_drake.station.sim_station import (
 )
 
 __all__ = [
+    "InspireHandDriver",
+    "KinovaArmDriver",
+    "RealSenseDriver",
+    "RecordedFramesDriver",
     "ArmConfig",
     "HandConfig",
     "ObjectConfig",

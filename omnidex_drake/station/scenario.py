@@ -11,6 +11,7 @@ Frames: ``W`` world; the table top and the arm base ``R`` sit at z = 0 by defaul
 
 import dataclasses as dc
 import math
+import typing
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +27,12 @@ from pydrake.visualization import VisualizationConfig
 from omnidex_drake.arms import available_arms, load_arm_spec
 from omnidex_drake.hands import available_hands, load_hand_spec
 from omnidex_drake.objects import available_objects, load_object_spec
+from omnidex_drake.station.drivers import (
+    CameraDriver,
+    Driver,
+    InspireHandDriver,
+    KinovaArmDriver,
+)
 
 
 class ScenarioError(ValueError):
@@ -217,6 +224,10 @@ class Scenario:
     # Model perfect gravity compensation of the arm and hand controllers (as Kinova's and
     # Inspire's position servos do): gravity acts on the objects only.
     gravity_compensation: bool = True
+    # Hardware drivers keyed by the model instance (arm.name, hand.name) or camera name they
+    # drive, used by make_station(..., hardware=True): !KinovaArmDriver, !InspireHandDriver,
+    # !RealSenseDriver, !RecordedFramesDriver (station/drivers.py). The simulation ignores them.
+    drivers: dict[str, Driver] = dc.field(default_factory=dict)
 
     @property
     def target_instance(self) -> str:
@@ -306,6 +317,32 @@ def _validate(s: Scenario) -> None:
         if not cam_name.isidentifier():
             raise ScenarioError(f"cameras: {cam_name!r} is not a valid camera name")
         _check_transform(f"cameras.{cam_name}.X_PB", cam.X_PB)
+    _validate_drivers(s)
+
+
+def _validate_drivers(s: Scenario) -> None:
+    kinds = {s.arm.name: (KinovaArmDriver,), s.hand.name: (InspireHandDriver,)}
+    for cam_name in s.cameras:
+        kinds[cam_name] = typing.get_args(CameraDriver)
+    for key, driver in s.drivers.items():
+        if key not in kinds:
+            raise ScenarioError(
+                f"drivers.{key}: names no model instance or camera of the scenario; allowed "
+                f"keys: {sorted(kinds)}"
+            )
+        if not isinstance(driver, kinds[key]):
+            raise ScenarioError(
+                f"drivers.{key}: a {type(driver).__name__} cannot drive it; allowed: "
+                f"{[k.__name__ for k in kinds[key]]}"
+            )
+        if isinstance(driver, InspireHandDriver) and s.hand.model != "inspire":
+            raise ScenarioError(
+                f"drivers.{key}: an InspireHandDriver drives the Inspire hand, but hand.model is "
+                f"{s.hand.model!r} (the Leap and Shadow hands have no driver here)"
+            )
+        period = driver.period_s if isinstance(driver, KinovaArmDriver) else driver.driver.period_s
+        if not (math.isfinite(period) and period > 0):
+            raise ScenarioError(f"drivers.{key}: the period must be positive, got {period}")
 
 
 def _check_vector(field: str, values: list[float], n: int) -> None:

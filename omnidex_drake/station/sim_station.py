@@ -288,16 +288,25 @@ def _add_cameras(builder: DiagramBuilder, scenario: Scenario, plant, scene_graph
             builder.ExportOutput(camera.depth_image_32F_output_port(), f"{name}.depth_image")
 
 
-def make_station(scenario: Scenario, *, meshcat: Meshcat | None = None) -> Diagram:
-    """Builds the simulated station Diagram of ``scenario`` (see the module docstring).
+def make_station(
+    scenario: Scenario, *, meshcat: Meshcat | None = None, hardware: bool = False
+) -> Diagram:
+    """Builds the simulated station Diagram of ``scenario`` (see the module docstring), or
+    with ``hardware`` the station on the scenario's drivers (``hardware_station.py``: the
+    same port names, without the sim-only ones; close it when done).
 
     Everything is validated before anything is built. With ``meshcat``, the scene is drawn
     there (illustration, proximity geometry and contact forces per
-    ``scenario.visualization``).
+    ``scenario.visualization``; simulation only).
 
     Raises:
-        ScenarioError: for an invalid scenario.
+        ScenarioError: for an invalid scenario (or, with ``hardware``, missing drivers).
+        HardwareError: with ``hardware``, a device that cannot be opened.
     """
+    if hardware:
+        from omnidex_drake.station.hardware_station import make_hardware_station
+
+        return make_hardware_station(scenario)
     scenario.validate()
     arm_spec = load_arm_spec(scenario.arm.model)
     hand_spec = load_hand_spec(scenario.hand.model)

@@ -1,0 +1,21 @@
+# Hardware in the loop: the default station (Gen3 7-DoF + Inspire FTP over a soup can) on its
+# hardware drivers, each served by the project's emulator (emulate: true), so that
+#   omnidex grasp --hardware --scenario diagrams/scenarios/hil.yaml --grasp GRASP.json --out DIR
+# runs the same execution diagram as the simulation, in real time, against the Inspire
+# emulator over the RS485 register protocol (a pseudo-terminal) and the emulated Gen3.
+# For real devices see diagrams/scenarios/hardware.yaml.
+hand: {model: inspire}
+objects:
+  - {model: can, place_at_grasp_center: true}
+cameras: {}
+drivers:
+  arm: !KinovaArmDriver
+    period_s: 0.02
+    emulate: true
+  hand: !InspireHandDriver
+    # !SerialTransportConfig, !ModbusRtuTransportConfig, !ModbusTcpTransportConfig or
+    # !CanTransportConfig: the emulator serves the link named here. A timeout below the
+    # period: a lost reply is known in the same update (hardware/hil.py DEFAULT_TIMEOUT_S).
+    transport: !SerialTransportConfig {timeout_s: 0.015, retries: 0}
+    driver: {period_s: 0.02, safe_action: hold, stale_periods: 2}
+    emulate: true
