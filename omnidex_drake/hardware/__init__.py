@@ -12,7 +12,20 @@ grasp (``hil``). Facts: ``shared/reference/models_and_hardware.md`` §1.4, §5.3
 
 from omnidex_drake.hardware.arm_emulator import EmulatedGen3, EmulatedGen3Config, arm_joint_limits
 from omnidex_drake.hardware.camera_driver import CameraDriverConfig, CameraDriverSystem
-from omnidex_drake.hardware.hil import FAULTS, HilConfig, HilOutcome, run_hil_grasp
+from omnidex_drake.hardware.emulated_hand_system import (
+    EmulatedHandSystem,
+    EmulatedHandSystemConfig,
+)
+from omnidex_drake.hardware.hil import (
+    FAULTS,
+    GraspTraces,
+    HilConfig,
+    HilOutcome,
+    SimComparison,
+    compare_hil_to_sim,
+    run_hil_grasp,
+    run_sim_grasp,
+)
 from omnidex_drake.hardware.inspire_emulator import (
     EmulatedHand,
     EmulatedHandConfig,
@@ -95,6 +108,12 @@ __all__ = [
     "record_frames_from_scenario",
     "save_recorded_frames",
     "FAULTS",
+    "EmulatedHandSystem",
+    "EmulatedHandSystemConfig",
+    "GraspTraces",
+    "SimComparison",
+    "compare_hil_to_sim",
+    "run_sim_grasp",
     "HilConfig",
     "HilOutcome",
     "run_hil_grasp",
