@@ -181,6 +181,32 @@ def test_shadow_lifts_the_paper_cup_intact_where_open_loop_crushes_it():
     assert blind.damage and max(blind.max_finger_force_N.values()) > 3.0
 
 
+@pytest.mark.slow
+def test_leap_lifts_the_paper_cup_intact_where_open_loop_crushes_it():
+    """The Leap on the paper cup (3 N), a retargeted offline grasp closing in 2.4 s (the main
+    job's fragile_close_time: at 1.2 s a locked finger keeps loading while its servo catches
+    up, measured 3.0 N on the middle finger): under force feedback the cup is lifted 8 cm or
+    more and held intact; open-loop closing to the same q_squeeze exceeds the limit or drops
+    it."""
+    from omnidex_drake.evaluation.pipeline import JobConfig
+    from omnidex_drake.generation.offline_grasp import offline_robot_grasp
+
+    close_time = JobConfig().fragile_close_time
+    grasp = offline_robot_grasp(hand="leap", object_name="paper_cup", squeeze_offset=0.02).grasp
+    s = demo_scenario("leap", "paper_cup")
+    aware = run_grasp(
+        scenario=s, grasp=grasp, config=GraspRunConfig(force_feedback=True, close_time=close_time)
+    )
+    assert aware.success and not aware.damage, aware.failure
+    assert aware.lift_height_m >= 0.08 and aware.slip_m < 0.02
+    assert max(aware.max_finger_force_N.values()) < 3.0
+    blind = run_grasp(
+        scenario=s, grasp=grasp, config=GraspRunConfig(force_feedback=False, close_time=close_time)
+    )
+    assert not blind.success and (blind.damage or blind.failure == "failed_dropped")
+    assert max(blind.max_finger_force_N.values()) > 3.0
+
+
 def test_unknown_or_bad_finger_force_limits_are_refused(inspire_can):
     s, g = inspire_can
     with pytest.raises(GraspInputError, match="force_limit_N names unknown fingers"):
