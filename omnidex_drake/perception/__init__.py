@@ -5,58 +5,64 @@ the clients of external vision services and importers of their saved outputs (``
 ``pose_service``, ``service_files``). The pose in a generated image (``silhouette_pose``) and
 the hand–object depth alignment (``hand_alignment``) are imported from their modules."""
 
-from omnidex_drake.perception.camera import (
-    CameraIntrinsics,
-    depth_to_points,
-    from_camera_config,
-    load_depth_png,
-    load_intrinsics,
-)
-from omnidex_drake.perception.hamer_client import (
-    HamerClient,
-    HamerClientConfig,
-    HamerHandEstimate,
-    HandBox,
-)
-from omnidex_drake.perception.hand_eye import (
-    HAND_EYE_METHODS,
-    BoardDetection,
-    CharucoBoardConfig,
-    HandEyeResult,
-    calibrate_eye_in_hand,
-    calibrate_eye_to_hand,
-    detect_charuco_board,
-)
-from omnidex_drake.perception.object_pose import (
-    ObjectPoseEstimate,
-    PoseEstimationConfig,
-    approximate_mesh_from_depth,
-    estimate_object_pose,
-    pose_error,
-)
-from omnidex_drake.perception.pose_service import (
-    FoundationPoseClient,
-    FoundationPoseConfig,
-    MegaPoseClient,
-    MegaPoseConfig,
-    PoseEstimate,
-)
-from omnidex_drake.perception.service_files import (
-    ServiceFileError,
-    load_foundationpose_pose,
-    load_foundationpose_poses,
-    load_hamer_hands,
-    load_megapose_object_data,
-    load_omnidexgrasp_hand_params,
-    load_omnidexgrasp_pose_est,
-    save_hamer_hands,
-)
-from omnidex_drake.perception.transfer import (
-    as_rigid_transform,
-    hand_in_object,
-    robot_hand_pose,
-    transfer_grasp,
-)
+import importlib
+
+# name → the submodule that defines it; imported on first use (PEP 562), so that importing one
+# light submodule (e.g. perception.camera) does not load open3d and the service clients
+_EXPORTS = {
+    "CameraIntrinsics": "camera",
+    "depth_to_points": "camera",
+    "from_camera_config": "camera",
+    "load_depth_png": "camera",
+    "load_intrinsics": "camera",
+    "HamerClient": "hamer_client",
+    "HamerClientConfig": "hamer_client",
+    "HamerHandEstimate": "hamer_client",
+    "HandBox": "hamer_client",
+    "HAND_EYE_METHODS": "hand_eye",
+    "BoardDetection": "hand_eye",
+    "CharucoBoardConfig": "hand_eye",
+    "HandEyeResult": "hand_eye",
+    "calibrate_eye_in_hand": "hand_eye",
+    "calibrate_eye_to_hand": "hand_eye",
+    "detect_charuco_board": "hand_eye",
+    "ObjectPoseEstimate": "object_pose",
+    "PoseEstimationConfig": "object_pose",
+    "approximate_mesh_from_depth": "object_pose",
+    "estimate_object_pose": "object_pose",
+    "pose_error": "object_pose",
+    "FoundationPoseClient": "pose_service",
+    "FoundationPoseConfig": "pose_service",
+    "MegaPoseClient": "pose_service",
+    "MegaPoseConfig": "pose_service",
+    "PoseEstimate": "pose_service",
+    "ServiceFileError": "service_files",
+    "load_foundationpose_pose": "service_files",
+    "load_foundationpose_poses": "service_files",
+    "load_hamer_hands": "service_files",
+    "load_megapose_object_data": "service_files",
+    "load_omnidexgrasp_hand_params": "service_files",
+    "load_omnidexgrasp_pose_est": "service_files",
+    "save_hamer_hands": "service_files",
+    "as_rigid_transform": "transfer",
+    "hand_in_object": "transfer",
+    "robot_hand_pose": "transfer",
+    "transfer_grasp": "transfer",
+}
+
+
+def __getattr__(name: str):
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_EXPORTS])
+
 
 __all__ = [
     "FoundationPoseClient",
