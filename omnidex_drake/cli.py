@@ -368,6 +368,11 @@ def grasp(
         meshcat=meshcat,
         progress=True,
     )
+    _report_outcome(outcome, out)
+
+
+def _report_outcome(outcome, out: Path) -> None:
+    """Prints a grasp outcome's summary and files; exit code 1 when it failed."""
     for line in outcome.summary_lines():
         console.print(line)
     for key, name in outcome.files.items():
@@ -389,12 +394,7 @@ def _hardware_grasp(*, grasp_file: Path, out: Path, scenario: Path | None, force
     outcome = run_hardware_grasp(
         scenario=s, grasp=robot_grasp, config=config, out_dir=out, progress=True
     )
-    for line in outcome.summary_lines():
-        console.print(line)
-    for key, name in outcome.files.items():
-        console.print(f"  {key}: {out / name}")
-    if not outcome.success:
-        raise typer.Exit(code=1)
+    _report_outcome(outcome, out)
 
 
 @app.command()

@@ -14,4 +14,5 @@ drivers:
     transport: !ModbusTcpTransportConfig {host: 192.168.11.210, port: 6000, timeout_s: 0.015}
     driver: {period_s: 0.02, safe_action: hold, watchdog_periods: 0, stale_periods: 2}
   camera: !RealSenseDriver
-    realsense: {serial_number: "", width: 640, height: 480, fps: 30}
+    # a dead camera blocks each poll up to timeout_ms: keep it short in the control loop
+    realsense: {serial_number: "", width: 640, height: 480, fps: 30, timeout_ms: 100}
