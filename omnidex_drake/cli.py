@@ -394,6 +394,30 @@ def _hardware_grasp(*, grasp_file: Path, out: Path, scenario: Path | None, force
     outcome = run_hardware_grasp(
         scenario=s, grasp=robot_grasp, config=config, out_dir=out, progress=True
     )
+    if all(getattr(d, "emulate", False) for d in s.drivers.values()):
+        # against emulators: the same grasp on the devices' pure simulation, for comparison
+        import json
+
+        from omnidex_drake.evaluation.hardware_grasp import compare_with_device_simulation
+
+        sim = run_hardware_grasp(
+            scenario=s, grasp=robot_grasp, config=config, simulate_devices=True
+        )
+        match = compare_with_device_simulation(hardware=outcome, simulation=sim, scenario=s)
+        (out / "device_simulation.json").write_text(
+            json.dumps(
+                {"comparison": dataclasses.asdict(match), "simulation": dataclasses.asdict(sim)},
+                indent=2,
+            )
+            + "\n"
+        )
+        console.print(
+            f"  vs. the devices' pure simulation: {'matches' if match.matches else 'DIFFERS'}"
+            f" (phases within {match.max_phase_time_diff_s:.3f} s, final forces within "
+            f"{max(match.final_force_diff_N.values(), default=0.0):.2f} N)"
+            + (f": {match.mismatch}" if match.mismatch else "")
+        )
+        outcome.files["device_simulation"] = "device_simulation.json"
     _report_outcome(outcome, out)
 
 

@@ -168,16 +168,24 @@ def test_shadow_lifts_the_paper_cup_intact_where_open_loop_crushes_it():
     """A retargeted offline human grasp of the paper cup (3 N) on the Shadow hand: under force
     feedback every finger locks near its 1 N target and the cup is lifted 8 cm or more and
     held 2 s intact; open-loop closing to the same q_squeeze exceeds the limit."""
+    from omnidex_drake.evaluation.pipeline import JobConfig
     from omnidex_drake.generation.offline_grasp import offline_robot_grasp
 
+    # closing in 2.4 s, as the main job closes on fragile objects: at 1.2 s the thumb peaks
+    # at 3.0-3.2 N, at the limit (a locked finger keeps loading while its servo catches up)
+    close_time = JobConfig().fragile_close_time
     grasp = offline_robot_grasp(hand="shadow", object_name="paper_cup", squeeze_offset=0.02).grasp
     s = demo_scenario("shadow", "paper_cup")
-    aware = run_grasp(scenario=s, grasp=grasp, config=GraspRunConfig(force_feedback=True))
+    aware = run_grasp(
+        scenario=s, grasp=grasp, config=GraspRunConfig(force_feedback=True, close_time=close_time)
+    )
     assert aware.success and not aware.damage, aware.failure
     assert aware.lift_height_m >= 0.08 and aware.slip_m < 0.02
     assert aware.phase_times_s["DONE"] - aware.phase_times_s["HOLD"] >= 2.0 - 1e-6
     assert max(aware.max_finger_force_N.values()) < 3.0
-    blind = run_grasp(scenario=s, grasp=grasp, config=GraspRunConfig(force_feedback=False))
+    blind = run_grasp(
+        scenario=s, grasp=grasp, config=GraspRunConfig(force_feedback=False, close_time=close_time)
+    )
     assert blind.damage and max(blind.max_finger_force_N.values()) > 3.0
 
 

@@ -12,7 +12,11 @@ import numpy as np
 import pytest
 
 from omnidex_drake.evaluation.grasp_episode import GraspInputError, GraspRunConfig
-from omnidex_drake.evaluation.hardware_grasp import HARDWARE_RUN_CONFIG, run_hardware_grasp
+from omnidex_drake.evaluation.hardware_grasp import (
+    HARDWARE_RUN_CONFIG,
+    compare_with_device_simulation,
+    run_hardware_grasp,
+)
 from omnidex_drake.evaluation.station_grasp import demo_scenario, station_grasp
 from omnidex_drake.hardware.inspire_transports import (
     CanTransportConfig,
@@ -172,8 +176,34 @@ def test_a_bad_grasp_is_refused_before_any_device_opens(can_grasp):
     assert threading.active_count() == threads
 
 
+@pytest.fixture(scope="module")
+def device_simulation(can_grasp):
+    """The grasp on the station's pure-simulation twin (the same device models in sim time)."""
+    s = _emulated(demo_scenario("inspire", "can"))
+    config = GraspRunConfig(**HARDWARE_RUN_CONFIG)
+    return run_hardware_grasp(scenario=s, grasp=can_grasp, config=config, simulate_devices=True)
+
+
+def test_the_device_simulation_is_deterministic_and_grasps(can_grasp, device_simulation):
+    sim = device_simulation
+    assert sim.success and sim.final_phase == "DONE", sim.failure
+    assert sim.commands_beyond_limits is None and sim.emulated == ["arm", "hand"]
+    assert sorted(sim.locked_fingers) == sorted(sim.target_force_N)
+    again = run_hardware_grasp(
+        scenario=_emulated(demo_scenario("inspire", "can")),
+        grasp=can_grasp,
+        config=GraspRunConfig(**HARDWARE_RUN_CONFIG),
+        simulate_devices=True,
+    )
+    for field in ("phase_times_s", "final_finger_force_N", "max_finger_force_N"):
+        assert getattr(again, field) == getattr(sim, field), field
+    assert sim.real_time_factor > 1.0  # not in real time
+
+
 @pytest.mark.parametrize("transport", list(TRANSPORTS))
-def test_the_full_grasp_sequence_runs_against_the_emulators(transport, can_grasp, tmp_path):
+def test_the_full_grasp_sequence_runs_against_the_emulators(
+    transport, can_grasp, device_simulation, tmp_path
+):
     s = _emulated(demo_scenario("inspire", "can"), transport=transport)
     config = GraspRunConfig(**HARDWARE_RUN_CONFIG)
     outcome = run_hardware_grasp(scenario=s, grasp=can_grasp, config=config, out_dir=tmp_path)
@@ -199,6 +229,13 @@ def test_the_full_grasp_sequence_runs_against_the_emulators(transport, can_grasp
     assert outcome.loop_rate_hz > 0.8 * outcome.theoretical_rate_hz
     record = json.loads((tmp_path / "outcome.json").read_text())
     assert record["success"] and (tmp_path / "forces.png").is_file()
+    # the same phases at the same times, and the same forces within one poll of closing, as
+    # the pure simulation of the devices
+    match = compare_with_device_simulation(
+        hardware=outcome, simulation=device_simulation, scenario=s
+    )
+    assert match.matches, match.mismatch
+    assert match.max_phase_time_diff_s <= match.phase_time_tolerance_s
 
 
 def test_a_hand_fault_stops_the_grasp_in_the_safe_state(can_grasp, monkeypatch):
@@ -248,6 +285,54 @@ def test_cli_grasp_on_the_hil_scenario(can_grasp, tmp_path):
     assert "SUCCESS" in result.stdout and "on hardware" in result.stdout
     outcome = json.loads((tmp_path / "out" / "outcome.json").read_text())
     assert outcome["success"] and outcome["commands_beyond_limits"] == 0
-    assert outcome["theoretical_rate_hz"] == pytest.approx(50.0)
+    assert outcome["theoretical_rate_hz"] == pytest.approx(25.0)
+    assert "vs. the devices' pure simulation: matches" in result.stdout
+    assert (tmp_path / "out" / "device_simulation.json").is_file()
     result = run("grasp", "--hardware", "--grasp", str(path), "--out", str(tmp_path / "o2"))
     assert result.returncode == 2 and "--hardware needs --scenario" in result.stderr
+
+
+def test_the_comparison_flags_a_run_that_differs(device_simulation):
+    s = _emulated(demo_scenario("inspire", "can"))
+    same = compare_with_device_simulation(
+        hardware=device_simulation, simulation=device_simulation, scenario=s
+    )
+    assert same.matches and same.max_phase_time_diff_s == 0.0
+    stronger = dc.replace(
+        device_simulation,
+        final_finger_force_N={
+            f: v + 2 * same.force_tolerance_N[f]
+            for f, v in device_simulation.final_finger_force_N.items()
+        },
+    )
+    late = dc.replace(
+        device_simulation,
+        phase_times_s={k: v + 0.5 for k, v in device_simulation.phase_times_s.items()},
+        locked_fingers=device_simulation.locked_fingers[1:],
+    )
+    for bad, words in ((stronger, "force off by"), (late, "a phase starts")):
+        result = compare_with_device_simulation(
+            hardware=bad, simulation=device_simulation, scenario=s
+        )
+        assert not result.matches and words in result.mismatch
+    assert (
+        "locked"
+        in compare_with_device_simulation(
+            hardware=late, simulation=device_simulation, scenario=s
+        ).mismatch
+    )
+
+
+def test_the_emulated_station_has_the_hardware_stations_ports():
+    from omnidex_drake.station.emulated_station import make_emulated_station
+
+    s = _emulated(Scenario())
+    twin = make_emulated_station(s)
+    with make_station(s, hardware=True) as station:
+        for i in range(twin.num_input_ports()):
+            name = twin.get_input_port(i).get_name()
+            assert station.GetInputPort(name).size() == twin.get_input_port(i).size()
+        for i in range(twin.num_output_ports()):
+            name = twin.get_output_port(i).get_name()
+            assert station.GetOutputPort(name).size() == twin.get_output_port(i).size()
+    assert twin.hand_limits[0].shape == station.hand_limits[0].shape

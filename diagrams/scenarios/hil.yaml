@@ -17,5 +17,7 @@ drivers:
     # !CanTransportConfig: the emulator serves the link named here. A timeout below the
     # period: a lost reply is known in the same update (hardware/hil.py DEFAULT_TIMEOUT_S).
     transport: !SerialTransportConfig {timeout_s: 0.015, retries: 0}
-    driver: {period_s: 0.02, safe_action: hold, stale_periods: 2}
+    # 40 ms: a 2-core machine running other work keeps up with it (stale data is a fault
+    # after two periods without a successful poll); real links manage 20 ms.
+    driver: {period_s: 0.04, safe_action: hold, stale_periods: 2}
     emulate: true

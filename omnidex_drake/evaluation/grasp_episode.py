@@ -482,7 +482,8 @@ def symmetric_grasp_poses(
 
 
 def preshape_schedule(motion) -> tuple[np.ndarray, np.ndarray] | None:
-    """The hand controller's preshape schedule of a planned motion: (advance waypoint times, the hand's share of q_pre → q_grasp there), or None when the
+    """The hand controller's preshape schedule of a planned motion: (advance waypoint
+    times, the hand's share of q_pre → q_grasp there), or None when the
     hand holds q_pre through the advance."""
     share = motion.advance_hand_fraction
     if share is None or not np.any(share > 0):

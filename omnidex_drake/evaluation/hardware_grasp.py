@@ -43,9 +43,17 @@ from omnidex_drake.hands import load_hand_spec
 from omnidex_drake.hardware.inspire_registers import InspireCodec
 from omnidex_drake.retarget.robot_grasp import RobotGrasp
 from omnidex_drake.station import Scenario
-from omnidex_drake.station.hardware_station import HardwareStation, make_hardware_station
-from omnidex_drake.station.scenario import ScenarioError
+from omnidex_drake.station.emulated_station import EmulatedStation, make_emulated_station
+from omnidex_drake.station.hardware_station import (
+    HardwareStation,
+    make_hardware_station,
+    required_drivers,
+)
 from omnidex_drake.systems import Phase
+
+# The run checks the phase and the hand driver's faults this often (s of sim time): the
+# resolution of the phase times.
+_CHUNK_S = 0.01
 
 HARDWARE_RUN_CONFIG = dict(hold_at="measured", close_time=2.4)
 """``GraspRunConfig`` settings ``omnidex grasp --hardware`` uses: the hand's force is known
@@ -84,6 +92,9 @@ class HardwareGraspOutcome:
     # ANGLE_SET / FORCE_SET elements beyond their limits that reached an emulated hand (None
     # against a real one: only the emulator sees every frame).
     commands_beyond_limits: int | None
+    # Per finger, the fastest rise of its force while closing (N/s): how much force one poll
+    # period of closing adds (compare_with_device_simulation's tolerance).
+    closing_force_rate_N_per_s: dict[str, float]
     planning_time_s: float
     sim_time_s: float
     wall_time_s: float
@@ -126,8 +137,11 @@ def run_hardware_grasp(
     out_dir: Path | None = None,
     X_WO_planned: RigidTransform | None = None,
     progress: bool = False,
+    simulate_devices: bool = False,
 ) -> HardwareGraspOutcome:
-    """Executes ``grasp`` on the scenario's hardware station (module docstring).
+    """Executes ``grasp`` on the scenario's hardware station (module docstring); with
+    ``simulate_devices`` on its pure-simulation twin instead (``station/emulated_station.py``:
+    the emulators' device models in sim time, no links, not in real time).
 
     Raises:
         GraspInputError: a grasp that does not fit the scenario (before anything opens).
@@ -140,12 +154,7 @@ def run_hardware_grasp(
     if config.disturbance:
         raise GraspInputError("the disturbance test is simulation-only (it pushes the object)")
     spec = load_hand_spec(scenario.hand.model)
-    if scenario.hand.name not in scenario.drivers or scenario.arm.name not in scenario.drivers:
-        raise ScenarioError(
-            "the hardware station needs drivers for the arm and the hand "
-            f"({scenario.arm.name!r}, {scenario.hand.name!r}); the scenario has "
-            f"{sorted(scenario.drivers) or 'none'}"
-        )
+    required_drivers(scenario)
     # the station renders no image for the grasp: leave the cameras out
     bare = dc.replace(
         scenario,
@@ -153,8 +162,9 @@ def run_hardware_grasp(
         drivers={k: v for k, v in scenario.drivers.items() if k not in scenario.cameras},
     )
     q_contact = np.asarray(grasp.actuators_grasp, float)
-    with make_hardware_station(bare, hand_contact=q_contact) as station:
-        q_arm, _, _ = station.devices.arm.read_joint_state()
+    make = make_emulated_station if simulate_devices else make_hardware_station
+    with make(bare, hand_contact=q_contact) as station:
+        q_arm, _, _ = station.arm_device.read_joint_state()
         plan = plan_episode(
             scenario=bare,
             grasp=grasp,
@@ -162,7 +172,9 @@ def run_hardware_grasp(
             X_WO_planned=X_WO_planned,
             q_arm_current=q_arm,
         )
-        emulated = [k for k, d in bare.drivers.items() if getattr(d, "emulate", False)]
+        emulated = [
+            k for k, d in bare.drivers.items() if simulate_devices or getattr(d, "emulate", False)
+        ]
         if plan.motion is None:
             outcome = _no_motion(plan=plan, spec=spec, station=station, emulated=emulated)
         else:
@@ -182,9 +194,11 @@ def run_hardware_grasp(
     return outcome
 
 
-def _no_motion(*, plan, spec, station: HardwareStation, emulated) -> HardwareGraspOutcome:
+def _no_motion(
+    *, plan, spec, station: HardwareStation | EmulatedStation, emulated
+) -> HardwareGraspOutcome:
     zero = {f: 0.0 for f in spec.finger_names}
-    period = station.hand_driver.config.period_s
+    period = station.hand_period_s
     return HardwareGraspOutcome(
         success=False,
         failure=plan.failure,
@@ -204,6 +218,7 @@ def _no_motion(*, plan, spec, station: HardwareStation, emulated) -> HardwareGra
         loop_rate_hz=math.nan,
         theoretical_rate_hz=1.0 / period,
         commands_beyond_limits=_beyond_limits(station),
+        closing_force_rate_N_per_s=dict(zero),
         planning_time_s=plan.base["planning_time_s"],
         sim_time_s=0.0,
         wall_time_s=0.0,
@@ -211,12 +226,12 @@ def _no_motion(*, plan, spec, station: HardwareStation, emulated) -> HardwareGra
     )
 
 
-def _beyond_limits(station: HardwareStation) -> int | None:
-    emulator = station.devices.hand_emulator
-    if emulator is None:
+def _beyond_limits(station: HardwareStation | EmulatedStation) -> int | None:
+    emulator = getattr(getattr(station, "devices", None), "hand_emulator", None)
+    if emulator is None:  # a real hand, or the device simulation: no frames to check
         return None
     codec = InspireCodec(spec=station.devices.hand.spec)
-    ceiling = station.hand_driver.config.force_ceiling_n
+    ceiling = station.force_ceiling_n
     return emulator.commands_beyond_limits(
         ceiling_raw=codec.force_limits_to_raw(forces_n=ceiling).raw
     )
@@ -236,8 +251,10 @@ def _execute(*, plan, grasp, station, config, emulated, out_dir, progress):
         station=station,
     )
     diagram, sequencer, controller = parts.diagram, parts.sequencer, parts.controller
+    # the hand driver on hardware; None on the device simulation (no link, no driver faults)
+    driver = getattr(station, "hand_driver", None)
     simulator = Simulator(diagram)
-    simulator.set_target_realtime_rate(1.0)
+    simulator.set_target_realtime_rate(1.0 if driver is not None else 0.0)
     context = simulator.get_mutable_context()
     cfg = config.sequencer
     horizon = (
@@ -246,7 +263,7 @@ def _execute(*, plan, grasp, station, config, emulated, out_dir, progress):
     gc.collect()  # no collector pause inside the real-time loop
     simulator.Initialize()
     seq_context = sequencer.GetMyContextFromRoot(context)
-    hand_context = station.hand_driver.GetMyContextFromRoot(context)
+    hand_context = driver.GetMyContextFromRoot(context) if driver is not None else None
     arm_context = station.arm_driver.GetMyContextFromRoot(context)
     phase_times = {Phase.MOVE_TO_PREGRASP.name: 0.0}
     failure = ""
@@ -254,26 +271,30 @@ def _execute(*, plan, grasp, station, config, emulated, out_dir, progress):
     with Progress(disable=not progress, transient=True) as bar:
         task = bar.add_task("grasp on hardware", total=horizon)
         while context.get_time() < horizon - 1e-9:
-            simulator.AdvanceTo(min(horizon, context.get_time() + 0.05))
+            simulator.AdvanceTo(min(horizon, context.get_time() + _CHUNK_S))
             bar.update(task, completed=context.get_time())
             phase = sequencer.phase(seq_context)
             if phase.name not in phase_times:
                 phase_times[phase.name] = round(float(context.get_time()), 4)
-            status = station.hand_driver.status(hand_context)
-            if status.fault:
+            status = driver.status(hand_context) if driver is not None else None
+            if status is not None and status.fault:
                 failure = f"hand fault: {status.reason}"
                 # a few periods more: the safe command reaches the hand, the arm has stopped
-                simulator.AdvanceTo(context.get_time() + 3 * station.hand_driver.config.period_s)
+                simulator.AdvanceTo(context.get_time() + 3 * station.hand_period_s)
                 break
             if phase.terminal:
                 break
     wall = time.perf_counter() - wall0
     final = sequencer.phase(seq_context)
-    status = station.hand_driver.status(hand_context)
-    f_data = parts.force_log.FindLog(context).data()
+    status = driver.status(hand_context) if driver is not None else None
+    force_log = parts.force_log.FindLog(context)
+    f_data = force_log.data()
     fingers = spec.finger_names
     f_max = f_data.max(axis=1) if f_data.size else np.zeros(len(fingers))
-    f_final = status.force
+    f_final = station.GetOutputPort(f"{plan.scenario.hand.name}.force_measured").Eval(
+        station.GetMyContextFromRoot(context)
+    )
+    rate = _closing_force_rate(force_log, phase_times)
     locked = controller.GetOutputPort("locked").Eval(controller.GetMyContextFromRoot(context))
     beyond = _beyond_limits(station)
     if not failure and final.failed:
@@ -298,11 +319,14 @@ def _execute(*, plan, grasp, station, config, emulated, out_dir, progress):
         max_finger_force_N={f: float(v) for f, v in zip(fingers, f_max, strict=True)},
         final_finger_force_N={f: float(v) for f, v in zip(fingers, f_final, strict=True)},
         locked_fingers=[f for f, v in zip(fingers, locked, strict=True) if v > 0.5],
-        faults=[status.reason] if status.reason else [],
-        safe_state_reached=bool(status.fault and math.isfinite(status.safe_wall_time)),
+        faults=[status.reason] if status is not None and status.reason else [],
+        safe_state_reached=bool(
+            status is not None and status.fault and math.isfinite(status.safe_wall_time)
+        ),
         arm_stopped=station.arm_driver.stopped(arm_context),
-        loop_rate_hz=float(status.loop_rate_hz),
-        theoretical_rate_hz=1.0 / station.hand_driver.config.period_s,
+        loop_rate_hz=float(status.loop_rate_hz) if status is not None else math.nan,
+        theoretical_rate_hz=1.0 / station.hand_period_s,
+        closing_force_rate_N_per_s={f: float(v) for f, v in zip(fingers, rate, strict=True)},
         commands_beyond_limits=beyond,
         planning_time_s=plan.base["planning_time_s"],
         sim_time_s=sim_time,
@@ -312,6 +336,20 @@ def _execute(*, plan, grasp, station, config, emulated, out_dir, progress):
     if out_dir is not None:
         _write_plots(Path(out_dir), outcome=outcome, parts=parts, context=context, spec=spec)
     return outcome
+
+
+def _closing_force_rate(log, phase_times: dict[str, float]) -> np.ndarray:
+    """Per finger, the fastest rise of the logged force (N/s) from the start of CLOSE to the
+    start of LIFT (or the end)."""
+    t, f = log.sample_times(), log.data()
+    start = phase_times.get(Phase.CLOSE.name)
+    if start is None or t.size < 2:
+        return np.zeros(f.shape[0])
+    end = phase_times.get(Phase.LIFT.name, t[-1])
+    keep = (t[1:] >= start) & (t[1:] <= end)
+    if not np.any(keep):
+        return np.zeros(f.shape[0])
+    return np.max(np.diff(f, axis=1)[:, keep] / np.diff(t)[keep], axis=1).clip(min=0.0)
 
 
 def _write_plots(out_dir: Path, *, outcome, parts, context, spec) -> None:
@@ -338,3 +376,76 @@ def _write_plots(out_dir: Path, *, outcome, parts, context, spec) -> None:
         path=out_dir / "joints.png",
     )
     outcome.files.update(forces="forces.png", joints="joints.png")
+
+
+@dc.dataclass(kw_only=True)
+class DeviceSimComparison:
+    """A grasp on the hardware station against the same grasp on its pure-simulation twin
+    (``compare_with_device_simulation``); per-finger values keyed by finger name."""
+
+    # Both runs went through the same phases (and ended in the same one).
+    same_phases: bool
+    # Largest |hardware − simulation| phase start time (s), and its tolerance: one arm period
+    # (the sequencer sees the arm arrive at the arm driver's updates) plus one hand period (a
+    # lock shows one poll later or earlier) plus the run's phase-check resolution.
+    max_phase_time_diff_s: float
+    phase_time_tolerance_s: float
+    # |hardware − simulation| final and peak finger force (N), and the tolerance per finger:
+    # the force one hand period of closing adds at the simulation's fastest force rise (a
+    # poll that lands one period earlier or later locks the finger that much lower or
+    # higher).
+    final_force_diff_N: dict[str, float]
+    max_force_diff_N: dict[str, float]
+    force_tolerance_N: dict[str, float]
+    # Both runs locked the same fingers.
+    same_locked_fingers: bool
+    matches: bool
+    mismatch: str
+
+
+def compare_with_device_simulation(
+    *, hardware: HardwareGraspOutcome, simulation: HardwareGraspOutcome, scenario: Scenario
+) -> DeviceSimComparison:
+    """Compares a run of ``run_hardware_grasp`` with ``simulate_devices=True`` run of the same
+    grasp and scenario (``DeviceSimComparison`` states the tolerances)."""
+    hand_cfg, arm_cfg = required_drivers(scenario)
+    hand_period = hand_cfg.driver.period_s
+    problems = []
+    same_phases = list(hardware.phase_times_s) == list(simulation.phase_times_s)
+    if not same_phases:
+        problems.append(
+            f"phases {list(hardware.phase_times_s)} against {list(simulation.phase_times_s)}"
+        )
+    common = [k for k in hardware.phase_times_s if k in simulation.phase_times_s]
+    dt = max(
+        (abs(hardware.phase_times_s[k] - simulation.phase_times_s[k]) for k in common),
+        default=0.0,
+    )
+    dt_tol = arm_cfg.period_s + hand_period + _CHUNK_S + 1e-9
+    if dt > dt_tol:
+        problems.append(f"a phase starts {dt:.3f} s apart (tolerance {dt_tol:.3f} s)")
+    tol, d_final, d_max = {}, {}, {}
+    for f, rate in simulation.closing_force_rate_N_per_s.items():
+        tol[f] = rate * hand_period + 1e-6
+        d_final[f] = abs(hardware.final_finger_force_N[f] - simulation.final_finger_force_N[f])
+        d_max[f] = abs(hardware.max_finger_force_N[f] - simulation.max_finger_force_N[f])
+        if d_final[f] > tol[f] or d_max[f] > tol[f]:
+            problems.append(
+                f"{f}: force off by {max(d_final[f], d_max[f]):.2f} N (tolerance {tol[f]:.2f} N)"
+            )
+    same_locked = sorted(hardware.locked_fingers) == sorted(simulation.locked_fingers)
+    if not same_locked:
+        problems.append(
+            f"locked {sorted(hardware.locked_fingers)} against {sorted(simulation.locked_fingers)}"
+        )
+    return DeviceSimComparison(
+        same_phases=same_phases,
+        max_phase_time_diff_s=float(dt),
+        phase_time_tolerance_s=float(dt_tol),
+        final_force_diff_N=d_final,
+        max_force_diff_N=d_max,
+        force_tolerance_N=tol,
+        same_locked_fingers=same_locked,
+        matches=not problems,
+        mismatch="; ".join(problems),
+    )

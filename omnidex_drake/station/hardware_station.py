@@ -116,6 +116,20 @@ def _required(scenario: Scenario, key: str, kind: str, what: str):
     return driver
 
 
+def required_drivers(scenario: Scenario) -> tuple[InspireHandDriver, KinovaArmDriver]:
+    """The scenario's hand and arm driver configs; ScenarioError naming a missing one."""
+    return (
+        _required(scenario, scenario.hand.name, "!InspireHandDriver", "hand"),
+        _required(scenario, scenario.arm.name, "!KinovaArmDriver", "arm"),
+    )
+
+
+def driver_force_ceiling(driver: InspireHandDriver, spec) -> list[float]:
+    """The hand driver's per-actuator force ceiling (N, spec order): its ``force_ceiling_n``,
+    by default the hand spec's force limits."""
+    return list(driver.driver.force_ceiling_n) or [a.default_force_limit for a in spec.actuators]
+
+
 def open_devices(*, scenario: Scenario, hand_contact: np.ndarray | None = None) -> HardwareDevices:
     """Opens (and, where ``emulate`` is set, first emulates) every device of the scenario's
     drivers. ``hand_contact`` (rad, spec actuator order; NaN = nothing to touch) puts an
@@ -127,8 +141,7 @@ def open_devices(*, scenario: Scenario, hand_contact: np.ndarray | None = None) 
         HardwareError: a device that cannot be opened (naming it and the cause).
     """
     scenario.validate()
-    hand_cfg = _required(scenario, scenario.hand.name, "!InspireHandDriver", "hand")
-    arm_cfg = _required(scenario, scenario.arm.name, "!KinovaArmDriver", "arm")
+    hand_cfg, arm_cfg = required_drivers(scenario)
     camera_cfgs = {
         name: _required(scenario, name, "!RealSenseDriver or !RecordedFramesDriver", "camera")
         for name in scenario.cameras
@@ -221,9 +234,7 @@ class HardwareStation(Diagram):
         self.hand_limits = (codec.lower.copy(), codec.upper.copy())
         hand_cfg: InspireHandDriver = scenario.drivers[h]
         arm_cfg: KinovaArmDriver = scenario.drivers[a]
-        ceiling = hand_cfg.driver.force_ceiling_n or [
-            act.default_force_limit for act in spec.actuators
-        ]
+        ceiling = driver_force_ceiling(hand_cfg, spec)
         builder = DiagramBuilder()
         hand = builder.AddNamedSystem(
             f"{h}.driver",
@@ -267,6 +278,10 @@ class HardwareStation(Diagram):
         builder.BuildInto(self)
         self.set_name("station")
         self.hand_driver, self.arm_driver = hand, arm
+        # as EmulatedStation's: the arm device, the hand's poll period and force ceiling
+        self.arm_device = devices.arm
+        self.hand_period_s = hand_cfg.driver.period_s
+        self.force_ceiling_n = list(ceiling)
 
     def close(self) -> None:
         """Closes the devices and stops the emulators."""
