@@ -2,8 +2,8 @@
 force feedback.
 
 (a) wall time and real-time factor of one full episode, Gen3 7-DoF + Inspire on the bottle
-    (the station's side-grasp configuration as the grasp), at the default 1 ms plant step and
-    at 2 ms;
+    (the station's side-grasp configuration as the grasp), at the default 1 ms plant step, at
+    2 ms and at 3 ms;
 (b) success, lift, max finger force and damage with and without force feedback over the object
     set, each object placed at the side-grasp configuration's grasp centre and grasped from it
     (``evaluation.station_grasp``: a fixed, robot-native grasp, not a retargeted one).
@@ -14,7 +14,7 @@ force feedback.
 Prints a table per part. Usage:
     .venv/bin/python benchmarks/grasp_execution.py [--hand inspire] [--objects can,bottle]
         [--skip-timing] [--skip-objects] [--retargeted-hands inspire,leap,shadow]
-        [--retargeted-objects can,mug] [--squeeze-depth 0.02]
+        [--retargeted-objects can,mug] [--squeeze-depth 0.02] [--time-step 0.001]
 """
 
 import argparse
@@ -35,6 +35,9 @@ def main() -> None:
     parser.add_argument("--retargeted-hands", default="inspire,leap,shadow")
     parser.add_argument("--retargeted-objects", default="can")
     parser.add_argument("--squeeze-depth", type=float, default=0.02)
+    parser.add_argument(
+        "--time-step", type=float, default=0.001, help="(b), (c): plant time step (s)"
+    )
     args = parser.parse_args()
     print(
         f"machine: {platform.machine()}, {platform.processor() or 'cpu'}, python "
@@ -43,7 +46,7 @@ def main() -> None:
     if not args.skip_timing:
         print(f"(a) one episode, gen3_7dof + {args.hand} on the bottle")
         print(f"{'time step':>10} {'sim s':>7} {'wall s':>7} {'RTF':>6} {'result':>10}")
-        for dt in (0.001, 0.002):
+        for dt in (0.001, 0.002, 0.003):
             s = demo_scenario(args.hand, "bottle")
             s.plant_config.time_step = dt
             o = run_grasp(scenario=s, grasp=station_grasp(s))
@@ -61,6 +64,7 @@ def main() -> None:
         print(header)
         for name in args.objects.split(","):
             s = demo_scenario(args.hand, name)
+            s.plant_config.time_step = args.time_step
             g = station_grasp(s)
             for feedback in (True, False):
                 _row(name, run_grasp(scenario=s, grasp=g, config=_config(feedback)), feedback)
@@ -79,6 +83,7 @@ def main() -> None:
                     print(f"{label:>12} no grasp: {e}")
                     continue
                 s = demo_scenario(hand, obj)
+                s.plant_config.time_step = args.time_step
                 for feedback in (True, False):
                     o = run_grasp(scenario=s, grasp=g, config=_config(feedback))
                     _row(label, o, feedback)

@@ -164,6 +164,31 @@ def test_a_retargeted_human_grasp_lifts_and_holds_the_can(tmp_path):
 
 
 @pytest.mark.slow
+def test_3_ms_steps_give_the_same_grasps_as_1_ms():
+    """The faster setting (plant time step 3 ms, 2-3x real time in benchmarks/
+    grasp_execution.py): the retargeted Inspire grasp of the can still lifts it and holds it,
+    and force feedback still spares the paper cup, with forces within 0.5 N of the 1 ms runs
+    of the same grasps (measured: 6.2 / 6.3 N on the can, 1.2 / 1.3 N on the cup)."""
+    from omnidex_drake.generation.offline_grasp import offline_robot_grasp
+
+    for obj, limit in (("can", None), ("paper_cup", 3.0)):
+        grasp = offline_robot_grasp(hand="inspire", object_name=obj, squeeze_offset=0.02).grasp
+        runs = {}
+        for dt in (0.001, 0.003):
+            s = demo_scenario("inspire", obj)
+            s.plant_config.time_step = dt
+            runs[dt] = run_grasp(scenario=s, grasp=grasp)
+        fast, fine = runs[0.003], runs[0.001]
+        assert fast.success and fine.success, (obj, fast.failure, fine.failure)
+        assert fast.lift_height_m >= 0.08 and fast.slip_m < 0.02
+        assert (
+            abs(max(fast.max_finger_force_N.values()) - max(fine.max_finger_force_N.values())) < 0.5
+        )
+        assert limit is None or max(fast.max_finger_force_N.values()) < limit
+        assert fast.real_time_factor > fine.real_time_factor
+
+
+@pytest.mark.slow
 def test_shadow_lifts_the_paper_cup_intact_where_open_loop_crushes_it():
     """A retargeted offline human grasp of the paper cup (3 N) on the Shadow hand: under force
     feedback every finger locks near its 1 N target and the cup is lifted 8 cm or more and
