@@ -636,6 +636,12 @@ def _worker(run: TrialRun, config: EvalConfig, out_dir: str) -> dict:
     return run_trial(run=run, config=config, out_dir=Path(out_dir))
 
 
+TRIALS_PER_WORKER = 12
+"""Trials a worker process runs before a fresh one replaces it: a long-lived worker's memory
+grows by about 50 MB a trial (9.8 GB after 191 trials of the full evaluation, 2026-12-20);
+a fresh worker costs a few seconds of imports."""
+
+
 def execute_runs(
     *,
     runs: list[TrialRun],
@@ -660,7 +666,11 @@ def execute_runs(
             on_row(row)
 
     while pending:
-        with ProcessPoolExecutor(max_workers=config.processes, mp_context=context) as pool:
+        with ProcessPoolExecutor(
+            max_workers=config.processes,
+            mp_context=context,
+            max_tasks_per_child=TRIALS_PER_WORKER,
+        ) as pool:
             in_flight: dict[Future, tuple[TrialRun, bool]] = {}
             broken: list[tuple[TrialRun, bool]] = []
             while (pending or in_flight) and not broken:
