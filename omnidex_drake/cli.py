@@ -399,6 +399,7 @@ def _hardware_grasp(*, grasp_file: Path, out: Path, scenario: Path | None, force
         import json
 
         from omnidex_drake.evaluation.hardware_grasp import compare_with_device_simulation
+        from omnidex_drake.hardware.hil import json_safe
 
         sim = run_hardware_grasp(
             scenario=s, grasp=robot_grasp, config=config, simulate_devices=True
@@ -406,7 +407,9 @@ def _hardware_grasp(*, grasp_file: Path, out: Path, scenario: Path | None, force
         match = compare_with_device_simulation(hardware=outcome, simulation=sim, scenario=s)
         (out / "device_simulation.json").write_text(
             json.dumps(
-                {"comparison": dataclasses.asdict(match), "simulation": dataclasses.asdict(sim)},
+                json_safe(
+                    {"comparison": dataclasses.asdict(match), "simulation": dataclasses.asdict(sim)}
+                ),
                 indent=2,
             )
             + "\n"

@@ -165,10 +165,11 @@ def test_a_retargeted_human_grasp_lifts_and_holds_the_can(tmp_path):
 
 @pytest.mark.slow
 def test_3_ms_steps_give_the_same_grasps_as_1_ms():
-    """The faster setting (plant time step 3 ms, 2-3x real time in benchmarks/
+    """The faster setting (plant time step 3 ms, 1.5-2.5x real time in benchmarks/
     grasp_execution.py): the retargeted Inspire grasp of the can still lifts it and holds it,
     and force feedback still spares the paper cup, with forces within 0.5 N of the 1 ms runs
-    of the same grasps (measured: 6.2 / 6.3 N on the can, 1.2 / 1.3 N on the cup)."""
+    of the same grasps (measured at 3 / 1 ms, 2026-12-20: 6.2 / 6.2 N on the can, 1.2 / 1.3 N on
+    the cup)."""
     from omnidex_drake.generation.offline_grasp import offline_robot_grasp
 
     for obj, limit in (("can", None), ("paper_cup", 3.0)):

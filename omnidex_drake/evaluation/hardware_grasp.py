@@ -40,6 +40,7 @@ from omnidex_drake.evaluation.grasp_episode import (
     preshape_schedule,
 )
 from omnidex_drake.hands import load_hand_spec
+from omnidex_drake.hardware.hil import json_safe
 from omnidex_drake.hardware.inspire_registers import InspireCodec
 from omnidex_drake.retarget.robot_grasp import RobotGrasp
 from omnidex_drake.station import Scenario
@@ -122,11 +123,7 @@ class HardwareGraspOutcome:
         return lines
 
     def save(self, path: Path) -> None:
-        record = dc.asdict(self)
-        for k, v in record.items():  # JSON has no NaN
-            if isinstance(v, float) and not math.isfinite(v):
-                record[k] = None
-        Path(path).write_text(json.dumps(record, indent=2) + "\n")
+        Path(path).write_text(json.dumps(json_safe(dc.asdict(self)), indent=2) + "\n")
 
 
 def run_hardware_grasp(

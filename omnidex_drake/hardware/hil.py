@@ -462,14 +462,14 @@ def compare_hil_to_sim(
     )
 
 
-def _json_safe(value):
+def json_safe(value):
     """``value`` with every non-finite float as None (JSON has no NaN)."""
     if isinstance(value, float):
         return value if math.isfinite(value) else None
     if isinstance(value, dict):
-        return {k: _json_safe(v) for k, v in value.items()}
+        return {k: json_safe(v) for k, v in value.items()}
     if isinstance(value, list | tuple):
-        return [_json_safe(v) for v in value]
+        return [json_safe(v) for v in value]
     return value
 
 
@@ -624,7 +624,7 @@ def run_hil_grasp(*, config: HilConfig | None = None, out_dir: Path | None = Non
     if out_dir is not None:
         out_dir = Path(out_dir)
         out_dir.mkdir(parents=True, exist_ok=True)
-        record = _json_safe(dc.asdict(outcome))
+        record = json_safe(dc.asdict(outcome))
         (out_dir / "outcome.json").write_text(json.dumps(record, indent=2) + "\n")
         _plot(
             path=out_dir / "forces.png",

@@ -109,8 +109,6 @@ class RecordedFramesDriver:
     driver: CameraDriverConfig = dc.field(default_factory=CameraDriverConfig)
 
 
-ArmDriver = KinovaArmDriver
-HandDriver = InspireHandDriver
 CameraDriver = RealSenseDriver | RecordedFramesDriver
 Driver = InspireHandDriver | KinovaArmDriver | RealSenseDriver | RecordedFramesDriver
 """One entry of ``Scenario.drivers``."""

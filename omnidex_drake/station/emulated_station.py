@@ -29,11 +29,11 @@ from omnidex_drake.hardware.emulated_hand_system import (
     EmulatedHandSystem,
     EmulatedHandSystemConfig,
 )
-from omnidex_drake.hardware.inspire_emulator import contact_angle_for
 from omnidex_drake.hardware.inspire_registers import InspireCodec
 from omnidex_drake.hardware.kinova_system import ArmDriverConfig, ArmDriverSystem
 from omnidex_drake.station.hardware_station import (
     driver_force_ceiling,
+    emulated_hand_config,
     required_drivers,
     scenario_arm_position,
 )
@@ -79,10 +79,8 @@ class EmulatedStation(Diagram):
         spec = load_hand_spec(scenario.hand.model)
         codec = InspireCodec(spec=spec)
         self.hand_limits = (codec.lower.copy(), codec.upper.copy())
-        emu_hand = dc.replace(hand_cfg.emulator)
-        if not emu_hand.contact_angle:
-            q = np.full(len(spec.actuators), np.nan) if hand_contact is None else hand_contact
-            emu_hand.contact_angle = contact_angle_for(spec=spec, q_contact=q)
+        self.hand_period_s = hand_cfg.driver.period_s
+        self.force_ceiling_n = driver_force_ceiling(hand_cfg, spec)
         builder = DiagramBuilder()
         hand = builder.AddNamedSystem(
             f"{h}.emulated",
@@ -90,9 +88,9 @@ class EmulatedStation(Diagram):
                 config=EmulatedHandSystemConfig(
                     name=h,
                     hand_spec=hand_cfg.hand.hand,
-                    period_s=hand_cfg.driver.period_s,
-                    force_ceiling_n=driver_force_ceiling(hand_cfg, spec),
-                    hand=emu_hand,
+                    period_s=self.hand_period_s,
+                    force_ceiling_n=self.force_ceiling_n,
+                    hand=emulated_hand_config(hand_cfg, spec, hand_contact),
                 )
             ),
         )
@@ -125,8 +123,6 @@ class EmulatedStation(Diagram):
         builder.BuildInto(self)
         self.set_name("station")
         self.hand_system, self.arm_driver = hand, arm
-        self.hand_period_s = hand_cfg.driver.period_s
-        self.force_ceiling_n = driver_force_ceiling(hand_cfg, spec)
 
     def close(self) -> None:
         """Nothing to close (the same interface as ``HardwareStation``)."""

@@ -42,6 +42,7 @@ from omnidex_drake.hands import load_hand_spec
 from omnidex_drake.hardware.arm_emulator import EmulatedGen3
 from omnidex_drake.hardware.camera_driver import CameraDriverSystem
 from omnidex_drake.hardware.inspire_emulator import (
+    EmulatedHandConfig,
     InspireEmulator,
     InspireEmulatorConfig,
     contact_angle_for,
@@ -130,6 +131,19 @@ def driver_force_ceiling(driver: InspireHandDriver, spec) -> list[float]:
     return list(driver.driver.force_ceiling_n) or [a.default_force_limit for a in spec.actuators]
 
 
+def emulated_hand_config(
+    driver: InspireHandDriver, spec, hand_contact: np.ndarray | None
+) -> EmulatedHandConfig:
+    """The driver's emulated hand, its virtual object where ``hand_contact`` (rad, spec
+    actuator order; NaN = nothing to touch) puts the fingers when its ``contact_angle`` is
+    empty."""
+    config = dc.replace(driver.emulator)
+    if not config.contact_angle:
+        q = np.full(len(spec.actuators), np.nan) if hand_contact is None else hand_contact
+        config.contact_angle = contact_angle_for(spec=spec, q_contact=q)
+    return config
+
+
 def open_devices(*, scenario: Scenario, hand_contact: np.ndarray | None = None) -> HardwareDevices:
     """Opens (and, where ``emulate`` is set, first emulates) every device of the scenario's
     drivers. ``hand_contact`` (rad, spec actuator order; NaN = nothing to touch) puts an
@@ -152,14 +166,10 @@ def open_devices(*, scenario: Scenario, hand_contact: np.ndarray | None = None) 
         spec = load_hand_spec(scenario.hand.model)
         transport_config = hand_cfg.transport
         if hand_cfg.emulate:
-            emu_hand = dc.replace(hand_cfg.emulator)
-            if not emu_hand.contact_angle:
-                q = np.full(len(spec.actuators), np.nan) if hand_contact is None else hand_contact
-                emu_hand.contact_angle = contact_angle_for(spec=spec, q_contact=q)
             name = hand_cfg.transport_name
             emulator = InspireEmulator(
                 config=InspireEmulatorConfig(
-                    hand=emu_hand,
+                    hand=emulated_hand_config(hand_cfg, spec, hand_contact),
                     **{k.replace("-", "_"): k == name for k in TRANSPORT_NAMES.values()},
                 )
             ).start()
