@@ -382,3 +382,66 @@ def test_a_backed_off_pre_grasp_shapes_the_hand_over_the_advance_end(plant, side
             X_WH_grasp=plant.hand_pose(q_arm=side_grasp),
             preshape_distance=-0.01,
         )
+
+
+def _turned_about_the_grasp(plant, side_grasp, yaw_deg: float) -> RigidTransform:
+    """The side grasp's hand pose turned by ``yaw_deg`` about the vertical through a point 6 cm
+    out along the palm normal (inside the can): the same grasp from another side."""
+    X = plant.hand_pose(q_arm=side_grasp)
+    c = X.translation() + X.rotation().matrix() @ np.asarray(plant.hand_spec.palm_normal_H) * 0.06
+    R = RotationMatrix.MakeZRotation(np.radians(yaw_deg))
+    return RigidTransform(R @ X.rotation(), c + R.matrix() @ (X.translation() - c))
+
+
+def test_a_blocked_straight_approach_goes_by_a_via_pose_above_the_pre_grasp(plant, side_grasp):
+    # Turned 90° clockwise, the straight joint-space move from home sweeps the ring finger
+    # through the table top (at 71 % of the way); the plan goes by a via pose above instead.
+    X_grasp = _turned_about_the_grasp(plant, side_grasp, -90.0)
+    home = plant.arm_spec.configuration("home")
+    with pytest.raises(PlanningError, match="approach: the straight joint-space move"):
+        plan_grasp_motion(
+            plant=plant,
+            q_current=home,
+            X_WH_grasp=X_grasp,
+            config=PlanningConfig(approach_via_heights=[]),
+        )
+    motion = plan_grasp_motion(plant=plant, q_current=home, X_WH_grasp=X_grasp)
+    approach = motion.approach
+    assert len(approach.waypoints) == 3
+    X_via, X_pre = approach.X_WH_waypoints[1], approach.X_WH_waypoints[2]
+    assert X_via.translation()[2] - X_pre.translation()[2] == pytest.approx(0.15)
+    # the via waypoint's IK reaches its pose, and the arm stops there
+    reached = plant.hand_pose(q_arm=approach.waypoints[1], q_hand=motion.q_hand)
+    assert np.linalg.norm(reached.translation() - X_via.translation()) < 1e-3
+    t_via = trapezoid_trajectory(
+        q_start=approach.waypoints[0],
+        q_end=approach.waypoints[1],
+        velocity_limits=plant.velocity_limits,
+        acceleration_limits=plant.acceleration_limits,
+    ).end_time()
+    assert 0.0 < t_via < approach.duration
+    np.testing.assert_allclose(approach.trajectory.value(t_via).ravel(), approach.waypoints[1])
+    np.testing.assert_allclose(approach.trajectory.EvalDerivative(t_via, 1).ravel(), 0, atol=1e-9)
+    _assert_within_limits(approach.trajectory, plant)
+    # both legs stay clear of the table and the can at every sample
+    for s in np.linspace(0.0, 1.0, 60):
+        q = approach.trajectory.value(s * approach.duration).ravel()
+        assert plant.closest_pair(q_arm=q, q_hand=motion.q_hand)[0] >= 0.0
+
+
+def test_the_advance_keeps_solutions_within_the_solvers_orientation_slop(plant, side_grasp):
+    # Turned 45° counter-clockwise, SNOPT solves the advance's second waypoint from the first
+    # with the orientation 0.51 mrad off (its constraint bounds cos θ at 0.5 mrad, up to 1e-6).
+    # Rejecting that sent the next seed to another IK branch (joint_2 jumping 3.5 rad, and no
+    # plan); the check now allows the solver's slop, and the advance stays on one branch.
+    motion = plan_grasp_motion(
+        plant=plant,
+        q_current=plant.arm_spec.configuration("home"),
+        X_WH_grasp=_turned_about_the_grasp(plant, side_grasp, -45.0),
+    )
+    steps = np.abs(np.diff(motion.advance.waypoints, axis=0))
+    assert steps.max() <= PlanningConfig().max_waypoint_joint_step
+    for X_WH, q in zip(motion.advance.X_WH_waypoints, motion.advance.waypoints, strict=True):
+        X = plant.hand_pose(q_arm=q, q_hand=motion.q_hand)
+        angle = X_WH.rotation().InvertAndCompose(X.rotation()).ToAngleAxis().angle()
+        assert angle < 1.6e-3

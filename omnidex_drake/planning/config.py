@@ -20,7 +20,9 @@ class PlanningConfig:
     # within this distance; a result is accepted only if its error is within it.
     position_tolerance: float = 1e-4
     # Largest angle between the hand base orientation and the desired one (rad), enforced as a
-    # constraint (plus a cost that pulls the error toward zero).
+    # constraint (plus a cost that pulls the error toward zero). The constraint bounds cos θ,
+    # and the check of a solution allows the solver's 1e-6 slop in 1 − cos θ: at 5e-4 a result
+    # may be off by up to 1.5e-3 rad (0.09°).
     orientation_tolerance: float = 5e-4
     # Weight of the orientation cost weight · (1 - cos θ); it drives θ well inside the bound,
     # where the constraint alone leaves SNOPT near its feasibility tolerance.
@@ -66,6 +68,10 @@ class PlanningConfig:
     # Smallest signed distance (m) robot–environment allowed at those samples (the IK ends are
     # held to min_distance; the path between them only has to stay clear).
     path_min_distance: float = 0.0
+    # When the straight joint-space move to the pre-grasp pose is not clear: heights (m, +z of
+    # W) above the pre-grasp pose of via poses tried in turn, the arm stopping at the via pose
+    # on its way (both legs checked like the straight move); empty: the straight move only.
+    approach_via_heights: list[float] = dc.field(default_factory=lambda: [0.15, 0.3])
 
     # Overlap (m) the open hand may have with the environment along the advance before its
     # last waypoint (the grasp, where it may touch) before the plan is refused; the deepest
@@ -92,6 +98,10 @@ class PlanningConfig:
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 problems.append(f"{name} must be >= 0 and finite, got {value}")
+        if not all(math.isfinite(h) and h > 0 for h in self.approach_via_heights):
+            problems.append(
+                f"approach_via_heights must be positive and finite, got {self.approach_via_heights}"
+            )
         for name in ("min_distance", "path_min_distance"):
             if not math.isfinite(getattr(self, name)):
                 problems.append(f"{name} must be finite, got {getattr(self, name)}")

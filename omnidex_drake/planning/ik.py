@@ -32,7 +32,11 @@ from omnidex_drake.planning.plant import PlanningPlant
 # tolerance is 1e-6 (scaled), so a converged solution sits within ~1e-6 of its bounds; the
 # minimum-distance constraint is a smoothed penalty and may sit ~0.1 mm under its bound.
 _POSITION_SLACK = 1e-6  # m
-_ROTATION_SLACK = 1e-6  # rad
+# The orientation constraint bounds cos θ (Drake's OrientationConstraint: tr(R) ≥ 1 + 2 cos θ_b),
+# so SNOPT's 1e-6 slop is in 1 − cos θ, not in θ: at θ_b = 0.5 mrad a converged solution may
+# sit at θ ≈ 0.6 mrad (seen on a Cartesian advance, where rejecting it sent the next seed to
+# another IK branch). The check allows the same slop.
+_ROTATION_COS_SLACK = 1e-6
 _DISTANCE_SLACK = 1e-4  # m
 _LIMIT_SLACK = 1e-6  # rad
 
@@ -248,7 +252,10 @@ def _evaluate(
     problems = []
     if position_error > config.position_tolerance + _POSITION_SLACK:
         problems.append(f"position error {position_error:.4g} m")
-    if rotation_error > config.orientation_tolerance + _ROTATION_SLACK:
+    if (
+        1.0 - np.cos(rotation_error)
+        > 1.0 - np.cos(config.orientation_tolerance) + _ROTATION_COS_SLACK
+    ):
         problems.append(f"rotation error {rotation_error:.4g} rad")
     if distance < config.min_distance - _DISTANCE_SLACK:
         problems.append(f"min distance {distance:.4g} m < {config.min_distance} m")

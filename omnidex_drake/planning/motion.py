@@ -5,7 +5,9 @@
    the grasp pose opposite the palm normal (the hand then advances along its palm normal
    toward the object); IK seeded from the current configuration, the target object kept
    ``min_distance`` away; a time-optimal straight joint-space line, checked for collisions
-   at samples (``path_check_step``).
+   at samples (``path_check_step``). Where that line is not clear, the arm goes by a via pose
+   above the pre-grasp pose (``approach_via_heights``), stopping there: two such lines, each
+   checked the same way.
 2. **advance**: pre-grasp → grasp along the straight line in W, orientation held: IK at
    ``num_advance_waypoints`` points, each seeded from the one before, the target object left
    out of the distance constraint (the open hand closes in on it). With a ``preshape_distance``
@@ -45,6 +47,7 @@ class PlanningError(ValueError):
     def __init__(self, segment: str, reason: str):
         super().__init__(f"{segment}: {reason}")
         self.segment = segment
+        self.reason = reason
 
 
 @dc.dataclass(kw_only=True)
@@ -219,6 +222,53 @@ def _check_path(
             )
 
 
+def _approach_route(
+    *,
+    plant: PlanningPlant,
+    q0: np.ndarray,
+    q_pre: np.ndarray,
+    X_pre: RigidTransform,
+    hand: np.ndarray,
+    config: PlanningConfig,
+) -> tuple[np.ndarray, list[RigidTransform]]:
+    """Waypoints (and their hand poses) of the approach: straight to the pre-grasp pose, or
+    by the first via pose above it whose two legs are clear."""
+    X_start = plant.hand_pose(q_arm=q0, q_hand=hand)
+    try:
+        _check_path(plant=plant, q0=q0, q1=q_pre, q_hand=hand, config=config)
+        return np.array([q0, q_pre]), [X_start, X_pre]
+    except PlanningError as straight:
+        blocked = straight
+    for height in config.approach_via_heights:
+        X_via = RigidTransform(X_pre.rotation(), X_pre.translation() + [0.0, 0.0, height])
+        via = solve_arm_ik(plant=plant, X_WH=X_via, q_hand=hand, q_seed=q_pre, config=config)
+        if not via.success:
+            continue
+        try:
+            _check_path(plant=plant, q0=q0, q1=via.q_arm, q_hand=hand, config=config)
+            _check_path(plant=plant, q0=via.q_arm, q1=q_pre, q_hand=hand, config=config)
+        except PlanningError:
+            continue
+        return np.array([q0, via.q_arm, q_pre]), [X_start, X_via, X_pre]
+    if config.approach_via_heights:
+        raise PlanningError(
+            "approach",
+            f"{blocked.reason}; nor did a via pose {config.approach_via_heights} m above the "
+            "pre-grasp pose clear it",
+        )
+    raise blocked
+
+
+def _stop_at_each(waypoints: np.ndarray, **limits) -> PiecewisePolynomial:
+    """Time-optimal straight joint lines through ``waypoints``, at rest at each one."""
+    result = trapezoid_trajectory(q_start=waypoints[0], q_end=waypoints[1], **limits)
+    for q_a, q_b in zip(waypoints[1:-1], waypoints[2:], strict=True):
+        piece = trapezoid_trajectory(q_start=q_a, q_end=q_b, **limits)
+        piece.shiftRight(result.end_time())
+        result.ConcatenateInTime(piece)
+    return result
+
+
 def plan_grasp_motion(
     *,
     plant: PlanningPlant,
@@ -279,15 +329,6 @@ def plan_grasp_motion(
     pre = solve_arm_ik(plant=plant, X_WH=X_pre, q_hand=hand, q_seed=q0, config=config)
     if not pre.success:
         raise PlanningError("approach", f"pre-grasp pose: {pre.message}")
-    _check_path(plant=plant, q0=q0, q1=pre.q_arm, q_hand=hand, config=config)
-    approach = MotionSegment(
-        name="approach",
-        waypoints=np.array([q0, pre.q_arm]),
-        X_WH_waypoints=[plant.hand_pose(q_arm=q0, q_hand=hand), X_pre],
-        trajectory=trapezoid_trajectory(
-            q_start=q0, q_end=pre.q_arm, velocity_limits=v, acceleration_limits=a
-        ),
-    )
 
     advance_poses = _line_poses(X_pre, X_WH_grasp, config.num_advance_waypoints)
     to_go = [np.linalg.norm(X.translation() - X_WH_grasp.translation()) for X in advance_poses]
@@ -305,6 +346,16 @@ def plan_grasp_motion(
         q_hand=hands,
         config=config,
     )
+    approach_q, approach_poses = _approach_route(
+        plant=plant, q0=q0, q_pre=advance_q[0], X_pre=X_pre, hand=hand, config=config
+    )
+    approach = MotionSegment(
+        name="approach",
+        waypoints=approach_q,
+        X_WH_waypoints=approach_poses,
+        trajectory=_stop_at_each(approach_q, velocity_limits=v, acceleration_limits=a),
+    )
+
     # the open hand sweeps toward the target: it may touch it only at the end of the advance
     advance_min_distance = np.inf
     for k, q in enumerate(advance_q[:-1]):
