@@ -168,11 +168,15 @@ class TableConfig:
 
 
 def _default_plant_config() -> MultibodyPlantConfig:
-    # DESIGN.md "Simulation settings that work": discrete SAP (lagged), 1 ms steps,
-    # hydroelastic with point-contact fallback, sap_near_rigid_threshold 0 for light fingers on a
-    # heavy arm (RobotLocomotion/drake#19218, reference drake_notes.md section 3.2).
+    # DESIGN.md "Simulation settings that work": discrete SAP (lagged), 2 ms steps (DESIGN.md:
+    # 1-2 ms for grasping; drake_notes.md section 3.7 recommends 2 ms), hydroelastic with
+    # point-contact fallback, sap_near_rigid_threshold 0 for light fingers on a heavy arm
+    # (RobotLocomotion/drake#19218, reference drake_notes.md section 3.2). 2 ms runs an episode
+    # about twice as fast as 1 ms with the same outcomes: every grasp of
+    # benchmarks/grasp_execution.py parts (b) and (c) (8 objects × force on/off, 3 hands × can,
+    # mug, bottle) ended the same way at 1, 2 and 3 ms (2026-12-20).
     return MultibodyPlantConfig(
-        time_step=0.001,
+        time_step=0.002,
         contact_model="hydroelastic_with_fallback",
         discrete_contact_approximation="lagged",
         sap_near_rigid_threshold=0.0,
