@@ -58,8 +58,8 @@ class MotionSegment:
     name: str
     # Joint waypoints (rad), waypoints × arm joints; the first is the segment's start.
     waypoints: np.ndarray
-    # The desired hand base pose X_WH at each waypoint (approach: the start's pose and the
-    # pre-grasp pose).
+    # The desired hand base pose X_WH at each waypoint (approach: the start's pose, the via
+    # pose where the approach needs one, and the pre-grasp pose).
     X_WH_waypoints: list[RigidTransform]
     # Arm joint positions vs time (s), from 0 to duration.
     trajectory: PiecewisePolynomial
