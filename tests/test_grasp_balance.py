@@ -1,0 +1,88 @@
+"""grasp_balance: how far equal fingertip forces of a robot grasp are from cancelling."""
+
+import numpy as np
+import pytest
+
+from omnidex_drake.retarget import GraspBalance, PoseDiagnostics, RobotGrasp, grasp_balance
+
+
+def _grasp(normals: dict[str, list[float]], gaps_mm: dict[str, float] | None = None):
+    gaps_mm = gaps_mm or {f: 5.0 for f in normals}
+    diagnostics = PoseDiagnostics(
+        solver="SQP",
+        status="converged",
+        success=True,
+        solve_time_ms=1.0,
+        fingertip_error_mm={f: 0.0 for f in normals},
+        min_distance_mm=0.0,
+        fingertip_surface_distance_mm=gaps_mm,
+    )
+    return RobotGrasp(
+        hand="inspire",
+        object="can",
+        joint_names=[],
+        actuator_names=[],
+        X_OH=np.eye(4).tolist(),
+        q_pre=[],
+        q_grasp=[],
+        q_squeeze=[],
+        actuators_pre=[],
+        actuators_grasp=[],
+        actuators_squeeze=[],
+        contact_points={f: [0.0, 0.0, 0.05] for f in normals},
+        contact_normals=normals,
+        diagnostics={"grasp": diagnostics},
+    )
+
+
+def test_a_pinch_across_the_object_is_balanced():
+    b = grasp_balance(grasp=_grasp({"thumb": [1.0, 0.0, 0.0], "index": [-1.0, 0.0, 0.0]}))
+    assert isinstance(b, GraspBalance)
+    assert b.net_normal == pytest.approx(0.0, abs=1e-12)
+    assert b.thumb_opposition == pytest.approx(-1.0)
+    assert b.touching == ["thumb", "index"]
+
+
+def test_four_fingers_against_one_thumb_push_with_three_fingers_force():
+    normals = {"thumb": [1.0, 0.0, 0.0]} | {f: [-1.0, 0.0, 0.0] for f in ("i", "m", "r", "p")}
+    b = grasp_balance(grasp=_grasp(normals))
+    assert b.net_normal == pytest.approx(3.0)
+    # the object is pushed toward the thumb (+x), the inward normals summing to (+3, 0, 0)
+    assert b.net_normal_O == pytest.approx([3.0, 0.0, 0.0])
+    assert b.thumb_opposition == pytest.approx(-1.0)
+
+
+def test_a_thumb_at_right_angles_and_fingers_off_the_surface():
+    normals = {"thumb": [0.0, 1.0, 0.0], "index": [-1.0, 0.0, 0.0], "middle": [1.0, 0.0, 0.0]}
+    b = grasp_balance(grasp=_grasp(normals, {"thumb": 4.0, "index": 6.0, "middle": 40.0}))
+    assert b.touching == ["thumb", "index"]  # the middle fingertip is 4 cm away
+    assert b.thumb_opposition == pytest.approx(0.0, abs=1e-12)
+    assert b.net_normal == pytest.approx(np.sqrt(2.0))
+    # without the thumb touching there is no opposition to speak of
+    assert (
+        grasp_balance(grasp=_grasp(normals, {"thumb": 40.0, "index": 6.0})).thumb_opposition is None
+    )
+
+
+def test_bad_grasps_are_refused_by_name():
+    with pytest.raises(ValueError, match="contact normal of index"):
+        grasp_balance(grasp=_grasp({"thumb": [1.0, 0, 0], "index": [float("nan"), 0, 0]}))
+    g = _grasp({"thumb": [1.0, 0, 0]})
+    g.diagnostics = {}
+    with pytest.raises(ValueError, match="no grasp diagnostics"):
+        grasp_balance(grasp=g)
+    with pytest.raises(ValueError, match="touch_distance_m"):
+        grasp_balance(grasp=_grasp({"thumb": [1.0, 0, 0]}), touch_distance_m=0.0)
+
+
+def test_the_offline_inspire_grasp_of_the_can_is_far_from_balance():
+    """Measured 2026-12-20: the retargeted offline grasp of the can (which the Inspire lifts,
+    its palm taking the fingers' push) has its five inward normals summing to 2.7 finger
+    forces, the thumb 49° off straight against the others."""
+    from omnidex_drake.generation.offline_grasp import offline_robot_grasp
+
+    grasp = offline_robot_grasp(hand="inspire", object_name="can", squeeze_offset=0.02).grasp
+    b = grasp_balance(grasp=grasp)
+    assert len(b.touching) == 5
+    assert 2.0 < b.net_normal < 3.5
+    assert -0.9 < b.thumb_opposition < -0.4
