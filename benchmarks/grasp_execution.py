@@ -2,8 +2,8 @@
 force feedback.
 
 (a) wall time and real-time factor of one full episode, Gen3 7-DoF + Inspire on the bottle
-    (the station's side-grasp configuration as the grasp), at the default 1 ms plant step, at
-    2 ms and at 3 ms;
+    (the station's side-grasp configuration as the grasp), at 1 ms, 2 ms (the scenario's
+    default plant step) and 3 ms;
 (b) success, lift, max finger force and damage with and without force feedback over the object
     set, each object placed at the side-grasp configuration's grasp centre and grasped from it
     (``evaluation.station_grasp``: a fixed, robot-native grasp, not a retargeted one).
@@ -36,7 +36,10 @@ def main() -> None:
     parser.add_argument("--retargeted-objects", default="can")
     parser.add_argument("--squeeze-depth", type=float, default=0.02)
     parser.add_argument(
-        "--time-step", type=float, default=0.001, help="(b), (c): plant time step (s)"
+        "--time-step",
+        type=float,
+        default=0.001,
+        help="(b), (c): plant time step (s), 1 ms unless given",
     )
     args = parser.parse_args()
     print(

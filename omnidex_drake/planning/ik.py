@@ -34,8 +34,8 @@ from omnidex_drake.planning.plant import PlanningPlant
 _POSITION_SLACK = 1e-6  # m
 # The orientation constraint bounds cos θ (Drake's OrientationConstraint: tr(R) ≥ 1 + 2 cos θ_b),
 # so SNOPT's 1e-6 slop is in 1 − cos θ, not in θ: at θ_b = 0.5 mrad a converged solution may
-# sit at θ ≈ 0.6 mrad (seen on a Cartesian advance, where rejecting it sent the next seed to
-# another IK branch). The check allows the same slop.
+# sit at up to 1.5 mrad (0.51 mrad seen on a Cartesian advance, where rejecting it sent the
+# next seed to another IK branch). The check allows the same slop.
 _ROTATION_COS_SLACK = 1e-6
 _DISTANCE_SLACK = 1e-4  # m
 _LIMIT_SLACK = 1e-6  # rad

@@ -12,10 +12,10 @@ until the contacts balance, often out of it. Two figures say how far a grasp is 
   fingers' summed inward normals (−1: straight against them, as in a pinch across the
   object; 0: at a right angle; None without a thumb or other touching fingers).
 
-Contacts are ``RobotGrasp.contact_points`` / ``contact_normals`` (object frame O), a finger
-counting as touching where its fingertip frame lies within ``touch_distance_m`` of the surface
-at the grasp pose. The palm is not modelled: a palm that takes the fingers' push balances a
-grasp these figures call unbalanced.
+The normals are ``RobotGrasp.contact_normals`` (object frame O), a finger counting as touching
+where its fingertip frame lies within ``touch_distance_m`` of the surface at the grasp pose. The
+palm is not modelled: a palm that takes the fingers' push balances a grasp these figures call
+unbalanced.
 """
 
 import dataclasses as dc
