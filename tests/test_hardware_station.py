@@ -37,11 +37,15 @@ from omnidex_drake.station.scenario import save_scenario
 from tests.test_cli import run
 
 SCENARIOS = Path(__file__).parents[1] / "diagrams" / "scenarios"
+# The emulators share the test's two cores with the real-time loop, so a reply can miss its
+# timeout and a poll can come late while nothing is wrong with the link: one retry and four
+# periods before stale data, as in diagrams/scenarios/hil.yaml. The fault tests below set
+# their own (stale_periods = 2, a link that never answers).
 TRANSPORTS = {
-    "serial": SerialTransportConfig(timeout_s=0.015, retries=0),
-    "modbus-rtu": ModbusRtuTransportConfig(timeout_s=0.03, retries=0),
-    "modbus-tcp": ModbusTcpTransportConfig(timeout_s=0.03, retries=0),
-    "can": CanTransportConfig(timeout_s=0.03, retries=0),
+    "serial": SerialTransportConfig(timeout_s=0.015, retries=1),
+    "modbus-rtu": ModbusRtuTransportConfig(timeout_s=0.03, retries=1),
+    "modbus-tcp": ModbusTcpTransportConfig(timeout_s=0.03, retries=1),
+    "can": CanTransportConfig(timeout_s=0.03, retries=1),
 }
 
 
@@ -49,6 +53,7 @@ def _emulated(scenario: Scenario, transport="serial", period_s=0.04) -> Scenario
     s = dc.replace(scenario, cameras={})
     hand = InspireHandDriver(transport=TRANSPORTS[transport], emulate=True)
     hand.driver.period_s = period_s
+    hand.driver.stale_periods = 4
     s.drivers = {"arm": KinovaArmDriver(emulate=True), "hand": hand}
     return s
 

@@ -15,9 +15,11 @@ drivers:
   hand: !InspireHandDriver
     # !SerialTransportConfig, !ModbusRtuTransportConfig, !ModbusTcpTransportConfig or
     # !CanTransportConfig: the emulator serves the link named here. A timeout below the
-    # period: a lost reply is known in the same update (hardware/hil.py DEFAULT_TIMEOUT_S).
-    transport: !SerialTransportConfig {timeout_s: 0.015, retries: 0}
-    # 40 ms: a 2-core machine running other work keeps up with it (stale data is a fault
-    # after two periods without a successful poll); real links manage 20 ms.
-    driver: {period_s: 0.04, safe_action: hold, stale_periods: 2}
+    # period even with one retry: a lost reply is known in the same update (hardware/hil.py
+    # DEFAULT_TIMEOUT_S). The retry, and stale data only after four periods without a
+    # successful poll, are for the emulator sharing the machine's cores with the real-time
+    # loop; real devices (hardware.yaml) need neither.
+    transport: !SerialTransportConfig {timeout_s: 0.015, retries: 1}
+    # 40 ms: a 2-core machine running other work keeps up with it; real links manage 20 ms.
+    driver: {period_s: 0.04, safe_action: hold, stale_periods: 4}
     emulate: true
