@@ -86,3 +86,37 @@ def test_the_offline_inspire_grasp_of_the_can_is_far_from_balance():
     assert len(b.touching) == 5
     assert 2.0 < b.net_normal < 3.5
     assert -0.9 < b.thumb_opposition < -0.4
+
+
+def test_the_job_passes_over_grasps_whose_thumb_does_not_oppose_the_fingers():
+    from omnidex_drake.evaluation.pipeline import JobConfig, no_thumb_opposition
+
+    c = JobConfig()
+    check = dict(max_cosine=c.max_thumb_opposition, min_touching=c.min_touching_fingers)
+    pinch = _grasp({"thumb": [1.0, 0.0, 0.0], "index": [-1.0, 0.0, 0.0]})
+    assert no_thumb_opposition(pinch, **check) == ""
+    # thumb and index on the same face: both push the object the same way
+    same_side = _grasp({"thumb": [1.0, 0.0, 0.0], "index": [0.9, 0.1, 0.0]})
+    assert "the thumb does not oppose the fingers (cosine +0.99" in no_thumb_opposition(
+        same_side, **check
+    )
+    # a thumb on a face at right angles to the fingers' (a box's edge) opposes nothing
+    right_angle = _grasp({"thumb": [0.0, 1.0, 0.0], "index": [-1.0, 0.0, 0.0]})
+    assert "cosine +0.00" in no_thumb_opposition(right_angle, **check)
+    # a little past the right angle is an opposition, however weak
+    slanted = _grasp({"thumb": [0.2, 1.0, 0.0], "index": [-1.0, 0.0, 0.0]})
+    assert no_thumb_opposition(slanted, **check) == ""
+    # one fingertip on the surface (the others 2-4 cm off) squeezes nothing
+    one = _grasp(
+        {"thumb": [1.0, 0.0, 0.0], "index": [-1.0, 0.0, 0.0], "middle": [-1.0, 0.0, 0.0]},
+        {"thumb": 5.0, "index": 25.0, "middle": 40.0},
+    )
+    assert no_thumb_opposition(one, **check) == (
+        "1 fingertip(s) on the surface at the grasp pose (fewer than 2)"
+    )
+    # a grasp without a touching thumb (fingers against the palm) is not judged here
+    palm = _grasp(
+        {"thumb": [1.0, 0.0, 0.0], "index": [-1.0, 0.0, 0.0], "middle": [-1.0, 0.0, 0.0]},
+        {"thumb": 30.0, "index": 5.0, "middle": 5.0},
+    )
+    assert no_thumb_opposition(palm, **check) == ""

@@ -72,7 +72,7 @@ from omnidex_drake.perception.hand_alignment import align_hand_to_object
 from omnidex_drake.perception.object_pose import estimate_object_pose, pose_error
 from omnidex_drake.perception.silhouette_pose import SilhouetteRenderer, estimate_pose_from_mask
 from omnidex_drake.planning import PlanningPlant
-from omnidex_drake.retarget import GraspRetargeter, grasp_poses
+from omnidex_drake.retarget import GraspRetargeter, grasp_balance, grasp_poses
 from omnidex_drake.station import Scenario
 from omnidex_drake.station.observation import Observation, observe
 from omnidex_drake.station.scenario import HandConfig, ObjectConfig
@@ -131,6 +131,16 @@ class JobConfig:
     # no opposition to hold it with and gives way to the next candidate (the Inspire's thumb
     # stops 4 mm short of the mug's 93 mm body: the fingers pushed the mug and it never lifted).
     thumb_reach_tolerance_m: float = 0.002
+    # A grasp whose thumb does not push against the other fingers gives way to the next
+    # candidate: the cosine between the thumb's inward contact normal and the other touching
+    # fingertips' summed inward normals (retarget.grasp_balance) must stay below this (0: at
+    # most a right angle), and at least ``min_touching_fingers`` fingertips must lie on the
+    # surface at the grasp pose. Of the six-task evaluation's full-method trials that ran a
+    # grasp (58 of 72, three hands, 2026-12-21), none of the 17 with a cosine of 0 or more nor
+    # any of the 5 with a single fingertip on the surface held the object; 13 of the other 36
+    # did.
+    max_thumb_opposition: float = 0.0
+    min_touching_fingers: int = 2
     # How many grasp candidates may be tried when retargeting or IK rejects one.
     max_candidates: int = 6
     # The offline human-grasp source (its hallucination model included).
@@ -385,7 +395,13 @@ def run_job(
             grasp = grasp_poses(
                 retargeter, result, object_name=spec.name, squeeze_offset=config.squeeze_offset
             )
-            short = _thumb_short_of_surface(grasp, config.thumb_reach_tolerance_m)
+            short = _thumb_short_of_surface(
+                grasp, config.thumb_reach_tolerance_m
+            ) or no_thumb_opposition(
+                grasp,
+                max_cosine=config.max_thumb_opposition,
+                min_touching=config.min_touching_fingers,
+            )
             if short:
                 rejected.append(f"{candidate.description}: {short}")
                 lap(f"retarget_{k}", f"rejected ({short})")
@@ -439,6 +455,26 @@ def _thumb_short_of_surface(grasp, tolerance_m: float) -> str:
     gap = squeeze.fingertip_surface_distance_mm["thumb"] / 1000.0
     if gap > tolerance_m:
         return f"the thumb stays {1000 * gap:.1f} mm outside the object at the squeeze"
+    return ""
+
+
+def no_thumb_opposition(grasp, *, max_cosine: float, min_touching: int) -> str:
+    """Why the grasp's fingertips cannot squeeze the object between them ("" when they can):
+    fewer than ``min_touching`` fingertips on the surface at the grasp pose, or the thumb's
+    inward normal at a cosine of ``max_cosine`` or more to the other fingers' resultant
+    (``retarget.grasp_balance``; a grasp without a touching thumb is left to the squeeze)."""
+    balance = grasp_balance(grasp=grasp)
+    if len(balance.touching) < min_touching:
+        return (
+            f"{len(balance.touching)} fingertip(s) on the surface at the grasp pose "
+            f"(fewer than {min_touching})"
+        )
+    cos = balance.thumb_opposition
+    if cos is not None and cos >= max_cosine:
+        return (
+            f"the thumb does not oppose the fingers (cosine {cos:+.2f} to their push, "
+            f"at least {max_cosine:+.2f})"
+        )
     return ""
 
 
