@@ -15,7 +15,7 @@ drivers:
   hand: !InspireHandDriver
     # !SerialTransportConfig, !ModbusRtuTransportConfig, !ModbusTcpTransportConfig or
     # !CanTransportConfig: the emulator serves the link named here. A timeout below the
-    # period even with one retry: a lost reply is known in the same update (hardware/hil.py
+    # period even with one retry (2 × 15 ms < 40 ms): a lost reply is known in the same update (hardware/hil.py
     # DEFAULT_TIMEOUT_S). The retry, and stale data only after four periods without a
     # successful poll, are for the emulator sharing the machine's cores with the real-time
     # loop; real devices (hardware.yaml) need neither.

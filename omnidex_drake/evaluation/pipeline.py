@@ -136,9 +136,9 @@ class JobConfig:
     # fingertips' summed inward normals (retarget.grasp_balance) must stay below this (0: at
     # most a right angle), and at least ``min_touching_fingers`` fingertips must lie on the
     # surface at the grasp pose. Of the six-task evaluation's full-method trials that ran a
-    # grasp (58 of 72, three hands, 2026-12-21), none of the 17 with a cosine of 0 or more nor
-    # any of the 5 with a single fingertip on the surface held the object; 13 of the other 36
-    # did.
+    # grasp without this check (58 of 72, 2026-12-21; the Leap's at a 7 N force ceiling), none
+    # of the 17 with a cosine of 0 or more nor any of the 5 with a single fingertip on the
+    # surface held the object; 13 of the other 36 did.
     max_thumb_opposition: float = 0.0
     min_touching_fingers: int = 2
     # How many grasp candidates may be tried when retargeting or IK rejects one.
