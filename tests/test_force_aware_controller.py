@@ -265,3 +265,59 @@ def test_without_a_preshape_schedule_the_advance_holds_q_pre():
 def test_a_bad_preshape_schedule_is_refused(kw):
     with pytest.raises(ValueError, match="preshape"):
         controller(**kw)
+
+
+def make_regrip(fraction):
+    c = controller(regrip_fraction=fraction, hold_at="command", lock_dwell=0.02)
+    sim = Simulator(c)
+    ctx = sim.get_mutable_context()
+    set_inputs(c, ctx, phase=Phase.OPEN, q=np.zeros(3), f=np.zeros(2))
+    sim.Initialize()
+    sim.AdvanceTo(0.1)
+    set_inputs(c, ctx, phase=Phase.CLOSE)
+    sim.AdvanceTo(0.4)
+    set_inputs(c, ctx, f=[2.5, 0.0])  # finger 0 at its target: it locks
+    sim.AdvanceTo(0.5)
+    assert out(c, ctx, "locked") == pytest.approx([1.0, 0.0])
+    return c, sim, ctx
+
+
+def test_a_locked_finger_that_loses_its_grip_closes_on_until_the_force_is_back():
+    c, sim, ctx = make_regrip(0.5)
+    held = out(c, ctx)[:2]
+    set_inputs(c, ctx, f=[1.5, 0.0])  # 75 % of the target: above the re-grip threshold
+    sim.AdvanceTo(0.7)
+    assert out(c, ctx)[:2] == pytest.approx(held)
+    set_inputs(c, ctx, f=[0.5, 0.0])  # the object shifted: the grip fell below half
+    sim.AdvanceTo(0.8)
+    moved = out(c, ctx)[:2]
+    # closing on at the closing speed (1 / close_time of q_pre → q_squeeze per second)
+    assert np.all(moved > held)
+    assert moved - held == pytest.approx(0.08 * (Q_SQ - Q_PRE)[:2], abs=0.02)
+    set_inputs(c, ctx, f=[1.5, 0.0])  # still short of the target: it keeps closing
+    sim.AdvanceTo(0.9)
+    assert np.all(out(c, ctx)[:2] > moved)
+    set_inputs(c, ctx, f=[2.2, 0.0])  # back at the target: it holds there
+    sim.AdvanceTo(0.95)
+    again = out(c, ctx)[:2]
+    sim.AdvanceTo(1.2)
+    assert out(c, ctx)[:2] == pytest.approx(again)
+    assert out(c, ctx, "locked") == pytest.approx([1.0, 0.0])
+    # a grip that never comes back ends at q_squeeze, never past it
+    set_inputs(c, ctx, f=[0.0, 0.0])
+    sim.AdvanceTo(3.0)
+    assert out(c, ctx)[:2] == pytest.approx(Q_SQ[:2])
+
+
+def test_without_regrip_a_locked_finger_never_moves_again():
+    c, sim, ctx = make_regrip(0.0)
+    held = out(c, ctx)[:2]
+    set_inputs(c, ctx, f=[0.0, 0.0])
+    sim.AdvanceTo(1.5)
+    assert out(c, ctx)[:2] == pytest.approx(held)
+
+
+def test_regrip_fraction_outside_zero_to_one_is_refused():
+    for bad in (-0.1, 1.0, float("nan")):
+        with pytest.raises(ValueError, match="regrip_fraction"):
+            controller(regrip_fraction=bad)

@@ -24,6 +24,12 @@ those times after the advance began, e.g. 0 until the arm passes a backed-off pr
 pose, then rising to 1 at the grasp pose): then the reference follows the first leg of the
 closing reference to b, and the closing continues from there.
 
+With ``regrip_fraction`` r > 0 a locked finger keeps its grip: when its force falls below
+r·F_target for ``lock_dwell`` (the object shifted in the hand, or the lift's load moved it),
+its held target advances toward q_squeeze at the closing speed until the force is back at
+F_target, then holds again — what a force-limited finger servo such as the Inspire's does on
+its own. r = 0 is the literal Eq. 3: a locked finger never moves again.
+
 A finger that never reaches its target ends at q_squeeze. With ``force_feedback=False`` no
 finger ever locks: open-loop position control to q_squeeze, the paper's "without force"
 ablation (Table III). Every command lies, per actuator, between q_pre and q_squeeze and inside
@@ -60,7 +66,8 @@ class ForceAwareHandController(LeafSystem):
     lag the inputs by one period as on a real controller. A finger locks after its force stayed
     at or above its target for ``lock_dwell`` seconds (debouncing impact spikes). Discrete
     state: [s, mode, locked (nf), held position (nu), last command (nu), updates above the
-    target in a row (nf), time in the current mode (s)].
+    target in a row (nf), time in the current mode (s), updates below the re-grip threshold
+    in a row (nf), re-gripping (nf)].
     """
 
     def __init__(
@@ -81,6 +88,7 @@ class ForceAwareHandController(LeafSystem):
         q_grasp: np.ndarray | None = None,
         preshape_times: np.ndarray | None = None,
         preshape_fraction: np.ndarray | None = None,
+        regrip_fraction: float = 0.0,
     ):
         super().__init__()
         if hold_at not in ("command", "measured"):
@@ -154,6 +162,13 @@ class ForceAwareHandController(LeafSystem):
         # updates in a row with the force at or above F_target before a finger locks
         self._dwell = max(1, int(np.ceil(lock_dwell / update_period - 1e-9)))
         self._feedback = bool(force_feedback)
+        if not 0.0 <= regrip_fraction < 1.0:
+            raise ValueError(
+                "ForceAwareHandController: regrip_fraction must be in [0, 1), "
+                f"got {regrip_fraction}"
+            )
+        self._regrip = float(regrip_fraction)
+        self._step = self._rate * (self._q_sq - self._q_pre)  # the closing's step per update
         # the actuators of each finger
         self._members = [np.flatnonzero(finger == f) for f in range(nf)]
 
@@ -168,6 +183,7 @@ class ForceAwareHandController(LeafSystem):
                 self._q_initial,
                 np.zeros(nf),
                 [0.0],
+                np.zeros(2 * nf),
             ]
         )
         self._state = self.DeclareDiscreteState(x0)
@@ -183,21 +199,27 @@ class ForceAwareHandController(LeafSystem):
         held, last = x[2 + nf : 2 + nf + n], x[2 + nf + n : 2 + nf + 2 * n]
         return x[0], int(round(x[1])), locked, held, last, x[2 + nf + 2 * n : 2 + 2 * nf + 2 * n]
 
+    def _regrip_state(self, x: np.ndarray):
+        """(updates below the re-grip threshold in a row, re-gripping) per finger."""
+        nf = self._nf
+        return x[-2 * nf : -nf], x[-nf:] > 0.5
+
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         x_now = context.get_discrete_state(self._state).value()
         s, previous, locked, held, last, above = self._split(x_now)
         held, locked, above = held.copy(), locked.copy(), above.copy()
+        below, regrip = (v.copy() for v in self._regrip_state(x_now))
         mode = hand_mode(Phase(int(round(self._phase.Eval(context)[0]))))
-        elapsed = x_now[-1] + self._period if mode == previous else 0.0
+        elapsed = x_now[-1 - 2 * self._nf] + self._period if mode == previous else 0.0
         if mode is HandMode.HOLD_INITIAL:
             cmd = self._q_initial
         elif mode in (HandMode.OPEN, HandMode.RELEASE) or (
             mode is HandMode.PRESHAPE and self._preshape is None
         ):
-            s, locked[:], above[:] = 0.0, False, 0.0
+            s, locked[:], above[:], below[:], regrip[:] = 0.0, False, 0.0, 0.0, False
             cmd = self._q_pre
         elif mode is HandMode.PRESHAPE:
-            locked[:], above[:] = False, 0.0
+            locked[:], above[:], below[:], regrip[:] = False, 0.0, 0.0, False
             # the progress at which the reference reaches q_grasp, times the schedule's share
             s = float(np.interp(elapsed, *self._preshape)) * float(np.clip(self._s_grasp, 0, 1))
             cmd = self._reference(s)
@@ -221,6 +243,15 @@ class ForceAwareHandController(LeafSystem):
                     if measured is not None:  # paper Eq. 3, literally
                         held[m] = measured[m]
                     locked[f] = True
+                if self._regrip > 0.0:
+                    # a locked finger whose force stayed below r·F_target for the dwell closes
+                    # on from its held target at the closing speed until F_target is back
+                    low = locked & (force < self._regrip * self._target)
+                    below = np.where(low, below + 1.0, 0.0)
+                    regrip = locked & (regrip | (below >= self._dwell)) & (force < self._target)
+                    for f in np.flatnonzero(regrip):
+                        m = self._members[f]
+                        held[m] = np.clip(held[m] + self._step[m], self._seg_lo[m], self._seg_hi[m])
             s = min(1.0, s + self._rate)
             cmd = self._reference(s)
             is_locked = np.where(self._finger >= 0, locked[np.maximum(self._finger, 0)], False)
@@ -228,7 +259,9 @@ class ForceAwareHandController(LeafSystem):
         # never past q_squeeze, never outside the limits (q_pre, q_squeeze are clamped)
         if mode in (HandMode.CLOSE, HandMode.PRESHAPE):
             cmd = np.clip(cmd, self._seg_lo, self._seg_hi)
-        x = np.concatenate([[s, float(mode)], locked.astype(float), held, cmd, above, [elapsed]])
+        x = np.concatenate(
+            [[s, float(mode)], locked.astype(float), held, cmd, above, [elapsed], below, regrip]
+        )
         discrete_state.set_value(int(self._state), x)
 
     def _reference(self, s: float) -> np.ndarray:
