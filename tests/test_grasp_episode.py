@@ -192,7 +192,8 @@ def test_3_ms_steps_give_the_same_grasps_as_1_ms():
 @pytest.mark.slow
 def test_shadow_lifts_the_paper_cup_intact_where_open_loop_crushes_it():
     """A retargeted offline human grasp of the paper cup (3 N) on the Shadow hand: under force
-    feedback every finger locks near its 1 N target and the cup is lifted 8 cm or more and
+    feedback every finger locks near its target (0.375 N: the fragility cap shared by the four
+    fingers the thumb balances) and the cup is lifted 8 cm or more and
     held 2 s intact; open-loop closing to the same q_squeeze exceeds the limit."""
     from omnidex_drake.evaluation.pipeline import JobConfig
     from omnidex_drake.generation.offline_grasp import offline_robot_grasp
@@ -226,7 +227,12 @@ def test_leap_lifts_the_paper_cup_intact_where_open_loop_crushes_it():
     from omnidex_drake.generation.offline_grasp import offline_robot_grasp
 
     close_time = JobConfig().fragile_close_time
-    grasp = offline_robot_grasp(hand="leap", object_name="paper_cup", squeeze_offset=0.02).grasp
+    # reaching 30° down: since the proposer's thumb pushes against the fingers, the Leap's
+    # grasp from the default 45° has no arm IK along the advance (2026-12-21); from 30° it
+    # holds at 0.9-1.5 N per finger, and open loop crushes it (7.1 N)
+    grasp = offline_robot_grasp(
+        hand="leap", object_name="paper_cup", squeeze_offset=0.02, approach_O=(0.0, 0.866, -0.5)
+    ).grasp
     s = demo_scenario("leap", "paper_cup")
     aware = run_grasp(
         scenario=s, grasp=grasp, config=GraspRunConfig(force_feedback=True, close_time=close_time)
@@ -253,10 +259,18 @@ def test_unknown_or_bad_finger_force_limits_are_refused(inspire_can):
 def test_leap_lifts_the_can_under_force_feedback_with_a_higher_current_limit():
     """The Leap's default 3 N ceiling (the API's default Goal Current) caps F_target too low
     to hold the can; at 8 N per finger (about 0.75 N·m, under the XC330's 0.93 N·m stall,
-    hands/specs/leap.yaml) the retargeted offline grasp lifts it 8 cm or more and holds it."""
+    hands/specs/leap.yaml) the retargeted offline grasp from above lifts it 8 cm or more and
+    holds it (at 3 N the same grasp drops it). Since the proposer's thumb pushes against the
+    fingers (2026-12-21), the Leap's 45° and 60° grasps of the can drop it at 8 N as well."""
     from omnidex_drake.generation.offline_grasp import offline_robot_grasp
 
-    grasp = offline_robot_grasp(hand="leap", object_name="can", squeeze_offset=0.02).grasp
+    grasp = offline_robot_grasp(
+        hand="leap",
+        object_name="can",
+        squeeze_offset=0.02,
+        approach_O=(0.0, 0.0, -1.0),
+        up_O=(0.0, 1.0, 0.0),
+    ).grasp
     config = GraspRunConfig(force_limit_N={f: 8.0 for f in ("thumb", "index", "middle", "ring")})
     outcome = run_grasp(scenario=demo_scenario("leap", "can"), grasp=grasp, config=config)
     assert outcome.success, outcome.failure

@@ -85,3 +85,37 @@ def test_offline_robot_grasp_of_the_can_is_clear_with_its_poses():
     assert g.grasp.diagnostics["grasp"].min_distance_mm >= -0.5
     assert min(g.grasp.diagnostics["pre"].fingertip_surface_distance_mm.values()) >= 45.0
     assert all(g.proposal.touching.values())
+
+
+def _thumb_cosine(geometry, p):
+    """The cosine between the thumb tip's inward surface normal and the resultant of the
+    touching fingertips' (−1: squarely against them)."""
+    k = p.hand.keypoints
+    push = np.zeros(3)
+    for f, tip in (("index", 8), ("middle", 12), ("ring", 16), ("pinky", 20)):
+        if p.touching[f]:
+            push -= geometry.nearest(k[tip])[2]
+    return float(-geometry.nearest(k[4])[2] @ push / np.linalg.norm(push))
+
+
+@pytest.mark.parametrize(
+    "name, approach, up",
+    [
+        ("can", (0.7, 0.0, -0.7), (0.0, 0.0, 1.0)),  # from above the side, 45°
+        ("mug", (0.0, 0.7, -0.7), (0.0, 0.0, 1.0)),
+        ("spray_bottle", (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
+        ("cracker_box", (0.0, 0.0, -1.0), (1.0, 0.0, 0.0)),  # from straight above
+    ],
+)
+def test_a_touching_thumb_pushes_against_the_fingers(name, approach, up):
+    """Of the thumb poses that touch, the proposer takes one that pushes against the fingers'
+    resultant (a thumb beside the fingers squeezes nothing); the config's bound holds."""
+    geometry = ObjectGeometry(object_name=name)
+    p = HumanGraspProposer(geometry=geometry).propose(approach_O=approach, up_O=up)
+    if p.touching["thumb"]:
+        assert _thumb_cosine(geometry, p) < ProposerConfig().max_thumb_cosine
+    # a bound no touching thumb meets leaves the thumb off the surface, the fingers as before
+    strict = HumanGraspProposer(geometry=geometry, config=ProposerConfig(max_thumb_cosine=-1.0))
+    q = strict.propose(approach_O=approach, up_O=up)
+    assert not q.touching["thumb"]
+    assert sum(q.touching.values()) >= 2

@@ -5,11 +5,12 @@ model is reachable. A grasp is built the way a person reaches: the palm approach
 along a direction (by default horizontally, toward the object's axis, with the thumb up: a
 side power grasp), the palm stops ``palm_gap`` short of the surface, and each finger of the
 project's skeleton (``human.skeleton``) curls — all its joints together — until it touches the
-surface. The thumb takes, of the oppositions and curls that put it on the surface, the one
-whose tip lands nearest the index tip's antipode across the object. Of the hand's rolls about
-the approach axis, the one with the most fingers touching and the fingertips nearest the
-surface is kept. The result is a ``HumanHand`` in the object frame O (21 keypoints, metres),
-with per-finger contact flags.
+surface. The thumb takes, of the oppositions and curls that put it on the surface pushing
+against the fingers, the one that opposes them most squarely, its tip nearest the index tip's
+antipode across the object; where none opposes them, it stays off the surface. Of the hand's
+rolls about the approach axis, the one with the most fingers touching and the fingertips
+nearest the surface is kept. The result is a ``HumanHand`` in the object frame O (21
+keypoints, metres), with per-finger contact flags.
 
 Frames: O the object, M the human wrist frame (``human.keypoints``: +x toward the middle
 finger, +z out of the palm, right hand: thumb toward −y).
@@ -55,6 +56,10 @@ class ProposerConfig:
     # the thumb away from the palm).
     thumb_abductions: tuple[float, ...] = tuple(np.round(np.linspace(-1.0, 1.2, 12), 3))
     thumb_curls: tuple[float, ...] = tuple(np.round(np.linspace(-0.6, 1.6, 23), 3))
+    # The thumb must push against the fingers: the cosine between its tip's inward surface
+    # normal and the resultant of the touching fingertips' stays below this (0: at least a
+    # right angle; a thumb beside the fingers squeezes nothing).
+    max_thumb_cosine: float = 0.0
     # A finger counts as touching when its skin is within this of the surface (m).
     touch_tolerance: float = 0.003
     # Roll of the hand about the approach axis (deg) tried around the thumb-up pose.
@@ -213,13 +218,22 @@ class HumanGraspProposer:
                         return None
                     curl[f], touching[f] = float(s), True
                     break
-        best = None
         # the thumb: of the (opposition, curl) pairs that put its distal phalanx on the surface,
-        # the one whose tip lands nearest the index tip's antipode across the approach axis
-        # (where a pinch of the object would put it)
-        index_tip = in_O(self._hand(curl, 0.0))[8]
+        # the one that pushes most squarely against the fingers (its tip's inward surface
+        # normal against the resultant of theirs), then whose tip lands nearest the index tip's
+        # antipode across the approach axis (where a pinch of the object would put it). A thumb
+        # that cannot push against the fingers at all stays off the surface: a thumb beside
+        # the fingers squeezes nothing.
+        k_curled = in_O(self._hand(curl, 0.0))
+        index_tip = k_curled[8]
         across = np.cross(up, d)
         antipode = index_tip - 2.0 * ((index_tip - hit) @ across) * across
+        push = np.zeros(3)
+        for f, tip in zip(LONG_FINGERS, (8, 12, 16, 20), strict=True):
+            if touching[f]:
+                push -= self.geometry.nearest(k_curled[tip], part=part)[2]
+        push = push / np.linalg.norm(push) if np.linalg.norm(push) > 1e-9 else None
+        best = None
         for a in self.config.thumb_abductions:
             for s in self.config.thumb_curls:
                 try:
@@ -231,9 +245,16 @@ class HumanGraspProposer:
                 tol = self.config.touch_tolerance
                 distal = self._finger_clearance(k, "thumb", part, first=2)
                 if abs(distal) <= tol and self._finger_clearance(k, "thumb", part, first=1) >= -tol:
-                    miss = np.linalg.norm(k[4] - antipode)
-                    if best is None or miss < best[0]:
-                        best = (miss, a, float(s))
+                    miss = float(np.linalg.norm(k[4] - antipode))
+                    cosine = 0.0
+                    if push is not None:
+                        cosine = float(-self.geometry.nearest(k[4], part=part)[2] @ push)
+                        if cosine >= self.config.max_thumb_cosine:
+                            continue
+                    # opposition first: 0.1 of cosine outweighs 1 cm of miss
+                    score = cosine + miss
+                    if best is None or score < best[0]:
+                        best = (score, a, float(s))
         abduction = 0.0
         if best is not None:
             abduction, curl["thumb"], touching["thumb"] = best[1], best[2], True
