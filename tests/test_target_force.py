@@ -29,6 +29,24 @@ def test_floor_and_fragility_cap():
     assert f == pytest.approx(10.0)
 
 
+def test_the_fragility_cap_is_shared_by_the_fingers_the_thumb_balances():
+    """A thumb across from four fingers carries their sum: each may press with a quarter of
+    the cap, below the sensor floor (the caps win), and the thumb's load stays at the cap."""
+    cup = load_object_spec("paper_cup")
+    f = physics_target_force(
+        mass_kg=cup.mass_kg,
+        friction=cup.friction,
+        num_contacts=5,
+        fragility_limit_N=cup.fragility_limit_N,
+        opposed_by=4,
+    )
+    assert f == pytest.approx(0.5 * cup.fragility_limit_N / 4)
+    assert 4 * f <= 0.5 * cup.fragility_limit_N + 1e-12
+    # no fragility limit: nothing to share
+    f = physics_target_force(mass_kg=2.0, friction=0.3, num_contacts=5, opposed_by=4)
+    assert f == pytest.approx(3.0 * 2.0 * 9.80665 / (0.3 * 5))
+
+
 @pytest.mark.parametrize(
     "kw, match",
     [
@@ -36,6 +54,7 @@ def test_floor_and_fragility_cap():
         (dict(mass_kg=float("nan"), friction=0.5, num_contacts=2), "mass_kg"),
         (dict(mass_kg=1.0, friction=0.0, num_contacts=2), "friction"),
         (dict(mass_kg=1.0, friction=0.5, num_contacts=0), "num_contacts"),
+        (dict(mass_kg=1.0, friction=0.5, num_contacts=2, opposed_by=0), "opposed_by"),
         (
             dict(
                 mass_kg=1.0,

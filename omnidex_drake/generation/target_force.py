@@ -7,8 +7,11 @@ model error. The object's own friction coefficient is used as μ: Drake combines
 finger pads' (μ = 2·μ₁·μ₂ / (μ₁ + μ₂)), which for pads of μ ≥ the object's is at least the
 object's value, so the estimate errs on the firm side. F is raised to a floor a finger force
 sensor resolves reliably, and capped at a fraction of the object's fragility limit and at the
-hand's own force ceiling; when the floor and the caps conflict the caps win (the fragile object
-comes first). The paper predicts F with a language model; that path lives beside this one.
+hand's own force ceiling; the fragility cap is shared among the fingers one contact balances
+(``opposed_by``: a thumb across from n − 1 fingers carries, at equilibrium, the sum of their
+pushes, so each may press with at most the cap / (n − 1) for the thumb to stay under it);
+when the floor and the caps conflict the caps win (the fragile object comes first). The paper
+predicts F with a language model; that path lives beside this one.
 """
 
 import dataclasses as dc
@@ -49,6 +52,7 @@ def physics_target_force(
     num_contacts: int,
     fragility_limit_N: float | None = None,
     hand_force_limit_N: float | None = None,
+    opposed_by: int = 1,
     config: TargetForceConfig | None = None,
 ) -> float:
     """The per-finger target force (N) for lifting the object (module docstring)."""
@@ -60,9 +64,11 @@ def physics_target_force(
         raise ValueError(f"friction must be a positive number, got {friction}")
     if num_contacts < 1:
         raise ValueError(f"num_contacts must be >= 1, got {num_contacts}")
+    if opposed_by < 1:
+        raise ValueError(f"opposed_by must be >= 1, got {opposed_by}")
     force = max(cfg.safety_factor * mass_kg * G / (friction * num_contacts), cfg.min_force_N)
     if fragility_limit_N is not None:
-        force = min(force, cfg.fragility_margin * fragility_limit_N)
+        force = min(force, cfg.fragility_margin * fragility_limit_N / opposed_by)
     if hand_force_limit_N is not None:
         force = min(force, hand_force_limit_N)
     return float(force)
