@@ -81,6 +81,11 @@ class GraspRunConfig:
     hold_at: str = "command"
     # How long a finger's force must stay at or above F_target before it locks (s).
     lock_dwell: float = 0.02
+    # A locked finger whose force falls below this share of F_target closes on until it is
+    # back at F_target, never past q_squeeze (0: a locked finger never moves again, the
+    # literal paper Eq. 3). The grip's forces fall off after the locks as the object settles
+    # in the hand; 0.5 kept the six-task results and added successes (2026-12-21, README).
+    regrip_fraction: float = 0.5
     # Close through the grasp pose q_grasp (all fingers touch together) rather than straight
     # from q_pre to q_squeeze.
     through_grasp: bool = True
@@ -212,6 +217,8 @@ def target_forces(
                 num_contacts=len(fingers),
                 fragility_limit_N=obj.fragility_limit_N,
                 hand_force_limit_N=float(ceiling[f]),
+                # the thumb opposes the other fingers and carries their sum
+                opposed_by=max(1, len(fingers) - 1),
                 config=config.target_force,
             )
         if not (np.isfinite(forces[f]) and forces[f] > 0):
@@ -561,6 +568,7 @@ def build_execution_diagram(
             force_feedback=config.force_feedback,
             hold_at=config.hold_at,
             lock_dwell=config.lock_dwell,
+            regrip_fraction=config.regrip_fraction,
             q_grasp=(
                 np.asarray(grasp.actuators_grasp, float)
                 if config.through_grasp or preshape is not None

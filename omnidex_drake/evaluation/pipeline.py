@@ -141,8 +141,11 @@ class JobConfig:
     # surface held the object; 13 of the other 36 did.
     max_thumb_opposition: float = 0.0
     min_touching_fingers: int = 2
-    # How many grasp candidates may be tried when retargeting or IK rejects one.
-    max_candidates: int = 6
+    # How many grasp candidates may be tried when retargeting, a check above or IK rejects
+    # one: 20, every approach of the offline source (4 tilts × 5 yaws). A rejection costs a
+    # retargeting (0.1-0.5 s) or an IK plan (1-3 s), nothing beside a failed execution; at 6,
+    # 27 of the 72 full-method trials ran out of candidates (2026-12-21).
+    max_candidates: int = 20
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
     # The execution (planning, controller, sequencer, target force).

@@ -212,8 +212,9 @@ class EvalConfig:
     # A demo hand's size relative to the project skeleton's adult hand (a person's demo is
     # human-sized, whatever robot hand carries it out).
     demo_hand_scale: float = 1.0
-    # Grasp candidates a job may try when retargeting or the arm's IK rejects one.
-    max_candidates: int = 6
+    # Grasp candidates a job may try when retargeting or the arm's IK rejects one (the main
+    # job's default, JobConfig.max_candidates).
+    max_candidates: int = 20
     # The execution of every trial (force_feedback is set by the variant).
     execution: GraspRunConfig = dc.field(default_factory=GraspRunConfig)
 
