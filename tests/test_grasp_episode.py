@@ -192,9 +192,9 @@ def test_3_ms_steps_give_the_same_grasps_as_1_ms():
 @pytest.mark.slow
 def test_shadow_lifts_the_paper_cup_intact_where_open_loop_crushes_it():
     """A retargeted offline human grasp of the paper cup (3 N) on the Shadow hand: under force
-    feedback every finger locks near its target (0.375 N: the fragility cap shared by the four
-    fingers the thumb balances) and the cup is lifted 8 cm or more and
-    held 2 s intact; open-loop closing to the same q_squeeze exceeds the limit."""
+    feedback (every finger's target 0.375 N: the fragility cap shared by the four fingers the
+    thumb balances) the cup is lifted 8 cm or more and held 2 s intact; open-loop closing to
+    the same q_squeeze exceeds the limit."""
     from omnidex_drake.evaluation.pipeline import JobConfig
     from omnidex_drake.generation.offline_grasp import offline_robot_grasp
 
@@ -229,7 +229,7 @@ def test_leap_lifts_the_paper_cup_intact_where_open_loop_crushes_it():
     close_time = JobConfig().fragile_close_time
     # reaching 30° down: since the proposer's thumb pushes against the fingers, the Leap's
     # grasp from the default 45° has no arm IK along the advance (2026-12-21); from 30° it
-    # holds at 0.9-1.5 N per finger, and open loop crushes it (7.1 N)
+    # holds at 0.85-1.5 N per finger, and open loop crushes it (7.1 N)
     grasp = offline_robot_grasp(
         hand="leap", object_name="paper_cup", squeeze_offset=0.02, approach_O=(0.0, 0.866, -0.5)
     ).grasp

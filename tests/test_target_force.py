@@ -13,14 +13,20 @@ def test_balances_the_weight_with_the_safety_factor():
     assert 5 * can.friction * f == pytest.approx(3.0 * can.mass_kg * 9.80665)
 
 
-def test_floor_and_fragility_cap():
-    cup = load_object_spec("paper_cup")
-    f = physics_target_force(
+def _five_finger_cup_force(cup, **kw) -> float:
+    """The physics default for the paper cup under five fingertips."""
+    return physics_target_force(
         mass_kg=cup.mass_kg,
         friction=cup.friction,
         num_contacts=5,
         fragility_limit_N=cup.fragility_limit_N,
+        **kw,
     )
+
+
+def test_floor_and_fragility_cap():
+    cup = load_object_spec("paper_cup")
+    f = _five_finger_cup_force(cup)
     assert f == pytest.approx(1.0)  # the floor: the cup weighs 7 g
     # a heavy fragile object: the cap (half the limit) wins over the weight
     f = physics_target_force(mass_kg=2.0, friction=0.3, num_contacts=2, fragility_limit_N=3.0)
@@ -33,13 +39,7 @@ def test_the_fragility_cap_is_shared_by_the_fingers_the_thumb_balances():
     """A thumb across from four fingers carries their sum: each may press with a quarter of
     the cap, below the sensor floor (the caps win), and the thumb's load stays at the cap."""
     cup = load_object_spec("paper_cup")
-    f = physics_target_force(
-        mass_kg=cup.mass_kg,
-        friction=cup.friction,
-        num_contacts=5,
-        fragility_limit_N=cup.fragility_limit_N,
-        opposed_by=4,
-    )
+    f = _five_finger_cup_force(cup, opposed_by=4)
     assert f == pytest.approx(0.5 * cup.fragility_limit_N / 4)
     assert 4 * f <= 0.5 * cup.fragility_limit_N + 1e-12
     # no fragility limit: nothing to share

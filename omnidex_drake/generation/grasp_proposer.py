@@ -251,7 +251,7 @@ class HumanGraspProposer:
                         cosine = float(-self.geometry.nearest(k[4], part=part)[2] @ push)
                         if cosine >= self.config.max_thumb_cosine:
                             continue
-                    # opposition first: 0.1 of cosine outweighs 1 cm of miss
+                    # opposition first: 1 cm of miss weighs as much as 0.01 of cosine
                     score = cosine + miss
                     if best is None or score < best[0]:
                         best = (score, a, float(s))
