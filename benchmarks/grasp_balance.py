@@ -5,7 +5,8 @@ For each hand and object, the offline human grasp (``generation.offline_robot_gr
 proposer's 45° reach, retargeted, 2 cm squeeze) is scored by ``grasp_balance`` (|Σ n_i| over
 the touching fingertips in finger forces, and the cosine of the thumb against the others:
 −1 straight against them); with ``--simulate`` it is also executed (``run_grasp``, force
-feedback on) and its outcome printed. Usage:
+feedback on, a fragile object closing over the main job's ``fragile_close_time``) and its
+outcome printed. Usage:
     .venv/bin/python benchmarks/grasp_balance.py [--hands inspire,leap,shadow]
         [--objects can,mug,bottle,paper_cup] [--simulate]
 """
@@ -14,8 +15,10 @@ import argparse
 import platform
 
 from omnidex_drake.evaluation.grasp_episode import run_grasp
+from omnidex_drake.evaluation.pipeline import JobConfig, execution_config
 from omnidex_drake.evaluation.station_grasp import demo_scenario
 from omnidex_drake.generation.offline_grasp import OfflineGraspError, offline_robot_grasp
+from omnidex_drake.objects import load_object_spec
 from omnidex_drake.retarget import grasp_balance
 
 
@@ -38,7 +41,12 @@ def main() -> None:
             cos = "-" if b.thumb_opposition is None else f"{b.thumb_opposition:+.2f}"
             line = f"{hand:>8} {obj:>10} {len(b.touching):>8} {b.net_normal:>6.2f} {cos:>9}"
             if args.simulate:
-                o = run_grasp(scenario=demo_scenario(hand, obj), grasp=grasp)
+                fragile = load_object_spec(obj).fragility_limit_N is not None
+                o = run_grasp(
+                    scenario=demo_scenario(hand, obj),
+                    grasp=grasp,
+                    config=execution_config(JobConfig(), fragile=fragile),
+                )
                 peak = max(o.max_finger_force_N.values())
                 line += (
                     f"  {'success' if o.success else o.failure[:40]}, lift "

@@ -10,7 +10,8 @@ force feedback.
 (c) the same with retargeted grasps: for each hand and object (default: the can), the
     offline human grasp (``generation.offline_grasp``: proposer → retargeting → pre-grasp and
     squeeze poses, the squeeze ``--squeeze-depth`` in), with and without force feedback, and
-    its real-time factor.
+    its real-time factor. A fragile object closes over the main job's
+    ``JobConfig.fragile_close_time`` (2.4 s), as ``omnidex run`` does.
 Prints a table per part. Usage:
     .venv/bin/python benchmarks/grasp_execution.py [--hand inspire] [--objects can,bottle]
         [--skip-timing] [--skip-objects] [--retargeted-hands inspire,leap,shadow]
@@ -21,9 +22,10 @@ import argparse
 import platform
 
 from omnidex_drake.evaluation.grasp_episode import GraspRunConfig, run_grasp
+from omnidex_drake.evaluation.pipeline import JobConfig, execution_config
 from omnidex_drake.evaluation.station_grasp import demo_scenario, station_grasp
 from omnidex_drake.generation.offline_grasp import OfflineGraspError, offline_robot_grasp
-from omnidex_drake.objects import available_objects
+from omnidex_drake.objects import available_objects, load_object_spec
 
 
 def main() -> None:
@@ -38,8 +40,8 @@ def main() -> None:
     parser.add_argument(
         "--time-step",
         type=float,
-        default=0.001,
-        help="(b), (c): plant time step (s), 1 ms unless given",
+        default=None,
+        help="(b), (c): plant time step (s); the scenario's own (2 ms) unless given",
     )
     args = parser.parse_args()
     print(
@@ -67,7 +69,8 @@ def main() -> None:
         print(header)
         for name in args.objects.split(","):
             s = demo_scenario(args.hand, name)
-            s.plant_config.time_step = args.time_step
+            if args.time_step:
+                s.plant_config.time_step = args.time_step
             g = station_grasp(s)
             for feedback in (True, False):
                 _row(name, run_grasp(scenario=s, grasp=g, config=_config(feedback)), feedback)
@@ -86,14 +89,16 @@ def main() -> None:
                     print(f"{label:>12} no grasp: {e}")
                     continue
                 s = demo_scenario(hand, obj)
-                s.plant_config.time_step = args.time_step
+                if args.time_step:
+                    s.plant_config.time_step = args.time_step
+                fragile = load_object_spec(obj).fragility_limit_N is not None
                 for feedback in (True, False):
-                    o = run_grasp(scenario=s, grasp=g, config=_config(feedback))
+                    o = run_grasp(scenario=s, grasp=g, config=_config(feedback, fragile))
                     _row(label, o, feedback)
 
 
-def _config(feedback: bool) -> GraspRunConfig:
-    return GraspRunConfig(force_feedback=feedback)
+def _config(feedback: bool, fragile: bool = False) -> GraspRunConfig:
+    return execution_config(JobConfig(force_feedback=feedback), fragile=fragile)
 
 
 def _row(name: str, o, feedback: bool) -> None:

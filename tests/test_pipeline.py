@@ -98,3 +98,41 @@ def test_omnidex_run_grasps_the_default_object(tmp_path):
     ):
         assert (tmp_path / name).is_file(), name
     assert "SUCCESS" in (tmp_path / "summary.md").read_text()
+
+
+def test_ranked_candidates_run_the_best_opposed_thumb_first(tmp_path, monkeypatch):
+    """``rank_candidates``: of the checked grasps gathered, the one whose thumb pushes most
+    squarely against the fingers is executed first; 1 keeps the source's order. The arm's
+    plan is replaced by an IK rejection so that every checked grasp is executed in turn."""
+    from types import SimpleNamespace
+
+    from omnidex_drake.evaluation import pipeline
+    from omnidex_drake.retarget import grasp_balance
+
+    def executed_cosines(rank: int) -> list[float]:
+        seen = []
+
+        def rejecting_run_grasp(*, grasp, **_):
+            seen.append(grasp_balance(grasp=grasp).thumb_opposition)
+            return SimpleNamespace(failure="ik_infeasible: (test) no arm motion")
+
+        monkeypatch.setattr(pipeline, "run_grasp", rejecting_run_grasp)
+        config = JobConfig(max_candidates=8, rank_candidates=rank)
+        report = run_job(config=config, out_dir=tmp_path / f"rank{rank}")
+        assert report.failure.startswith("no_grasp: ") and report.execution is None
+        assert sum("(test) no arm motion" in r for r in report.rejected_candidates) == len(seen)
+        return [1.0 if c is None else c for c in seen]
+
+    in_order = executed_cosines(1)
+    ranked = executed_cosines(3)
+    assert len(in_order) >= 3, "the can's first candidates should pass the checks"
+    assert sorted(ranked) == sorted(in_order)  # the same grasps, another order
+    assert ranked[0] == min(in_order[:3])
+    # each pass after the third executes the best of three; the two left run best first
+    assert ranked[-2] <= ranked[-1]
+
+
+def test_candidate_counts_below_one_are_refused(tmp_path):
+    for name in ("max_candidates", "rank_candidates"):
+        with pytest.raises(JobInputError, match=f"{name} must be at least 1, got 0"):
+            run_job(config=JobConfig(**{name: 0}), out_dir=tmp_path)

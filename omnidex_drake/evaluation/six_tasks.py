@@ -215,6 +215,8 @@ class EvalConfig:
     # Grasp candidates a job may try when retargeting or the arm's IK rejects one (the main
     # job's default, JobConfig.max_candidates).
     max_candidates: int = 20
+    # Checked candidates a job gathers before executing the best (JobConfig.rank_candidates).
+    rank_candidates: int = 3
     # The execution of every trial (force_feedback is set by the variant).
     execution: GraspRunConfig = dc.field(default_factory=GraspRunConfig)
 
@@ -317,6 +319,7 @@ def trial_job_config(*, run: TrialRun, config: EvalConfig, prompt_dir: Path) -> 
         depth_noise_scale=config.depth_noise_scale,
         seed=run.seed,
         max_candidates=config.max_candidates,
+        rank_candidates=config.rank_candidates,
         source=SourceConfig(hallucination=hallucination),
         execution=dc.replace(config.execution),
     )
