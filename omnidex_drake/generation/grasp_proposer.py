@@ -9,8 +9,10 @@ surface. The thumb takes, of the oppositions and curls that put it on the surfac
 against the fingers, the one that opposes them most squarely, its tip nearest the index tip's
 antipode across the object; where none opposes them, it stays off the surface. Of the hand's
 rolls about the approach axis, the one with the most fingers touching and the fingertips
-nearest the surface is kept. The result is a ``HumanHand`` in the object frame O (21
-keypoints, metres), with per-finger contact flags.
+nearest the surface is kept. Where that leaves a finger off the surface and
+``ProposerConfig.fingertip_gap`` is set, a fingertip grasp (the palm held that far off, so
+that the fingers meet the surface with their tips) competes with it. The result is a
+``HumanHand`` in the object frame O (21 keypoints, metres), with per-finger contact flags.
 
 Frames: O the object, M the human wrist frame (``human.keypoints``: +x toward the middle
 finger, +z out of the palm, right hand: thumb toward −y).
@@ -44,6 +46,11 @@ class ProposerConfig:
     hand_scale: float = 1.0
     # Gap between the palm's skin and the object surface along the approach (m).
     palm_gap: float = 0.005
+    # Where the power grasp leaves a finger off the surface, a fingertip grasp is tried with
+    # the palm this far from it (m; 0: never): the fingers then meet the surface with their
+    # tips, as a person takes a cap, a handle or a neck that the palm cannot wrap. The
+    # better-scoring of the two is kept.
+    fingertip_gap: float = 0.0
     # Half-thickness of the palm and of a finger around its keypoints (the keypoints are joint
     # centres), m; anthropometric, adult hand.
     palm_half_thickness: float = 0.012
@@ -148,13 +155,35 @@ class HumanGraspProposer:
             raise ValueError(
                 f"the approach toward {target} along {d} misses the {part or 'object'}"
             )
+        if not self.config.fingertip_gap >= 0.0:
+            raise ValueError(f"fingertip_gap must be >= 0, got {self.config.fingertip_gap}")
+        best = self._best_roll(d=d, up=up, hit=hit, part=part, gap=self.config.palm_gap)
+        if self.config.fingertip_gap > 0.0 and (best is None or not all(best[1][3].values())):
+            tips = self._best_roll(d=d, up=up, hit=hit, part=part, gap=self.config.fingertip_gap)
+            if tips is not None and (best is None or tips[0] > best[0]):
+                best = tips
+        if best is None:
+            raise ValueError(f"no grasp of the {part or self.geometry.name} along {d}")
+        k_O, X_OM, curl, touching = best[1]
+        return HumanGraspProposal(
+            hand=HumanHand(keypoints=k_O, handedness="right", frame="object"),
+            X_OM=X_OM,
+            approach_O=d,
+            contact_point_O=hit,
+            curl=curl,
+            touching=touching,
+        )
+
+    def _best_roll(self, *, d, up, hit, part, gap):
+        """(score, closed hand) of the best roll about the approach axis with the palm ``gap``
+        off the surface; None when no roll closes."""
         best = None
         for roll in self.config.rolls_deg:
             c, s_ = np.cos(np.radians(roll)), np.sin(np.radians(roll))
             up_r = c * up + s_ * np.cross(d, up)  # up rolled about the approach axis
             candidate, contact = None, hit
             for _ in range(3):  # raise the hand off the support plane, re-closing each time
-                candidate = self._close(d=d, up=up_r, hit=contact, part=part)
+                candidate = self._close(d=d, up=up_r, hit=contact, part=part, gap=gap)
                 if candidate is None:
                     break
                 low = candidate[0][:, 2].min() - self.config.finger_radius
@@ -179,21 +208,13 @@ class HumanGraspProposer:
             score = 10.0 * sum(candidate[3].values()) - float(np.sum(gaps))
             if best is None or score > best[0]:
                 best = (score, candidate)
-        if best is None:
-            raise ValueError(f"no grasp of the {part or self.geometry.name} along {d}")
-        k_O, X_OM, curl, touching = best[1]
-        return HumanGraspProposal(
-            hand=HumanHand(keypoints=k_O, handedness="right", frame="object"),
-            X_OM=X_OM,
-            approach_O=d,
-            contact_point_O=hit,
-            curl=curl,
-            touching=touching,
-        )
+        return best
 
-    def _close(self, *, d: np.ndarray, up: np.ndarray, hit: np.ndarray, part: str | None):
-        """Places the palm (thumb toward ``up``) and closes the fingers onto the surface:
-        (keypoints in O, X_OM, curl, touching)."""
+    def _close(
+        self, *, d: np.ndarray, up: np.ndarray, hit: np.ndarray, part: str | None, gap: float
+    ):
+        """Places the palm ``gap`` from the surface (thumb toward ``up``) and closes the
+        fingers onto it: (keypoints in O, X_OM, curl, touching)."""
         # wrist frame: z_M = approach (palm toward the object), thumb (−y_M) toward up
         y_M = -up
         x_M = np.cross(y_M, d)
@@ -201,7 +222,7 @@ class HumanGraspProposer:
         flat = self._hand({f: 0.0 for f in ("thumb", *LONG_FINGERS)}, 0.0)
         k_M = flat.X_FM.inverse().multiply(flat.keypoints.T).T
         palm_M = k_M[[0, 5, 9, 13, 17]].mean(axis=0)
-        standoff = self.config.palm_gap + self.config.palm_half_thickness * self.config.hand_scale
+        standoff = gap + self.config.palm_half_thickness * self.config.hand_scale
         X_OM = RigidTransform(R_OM, hit - standoff * d - R_OM.multiply(palm_M))
 
         def in_O(h: HumanHand) -> np.ndarray:

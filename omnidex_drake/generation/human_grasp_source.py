@@ -84,6 +84,9 @@ class SourceConfig:
     min_facing: float = 0.2
     # Handover: every keypoint of the fingers keeps this far from the receiver's part (m).
     free_clearance_m: float = 0.01
+    # The proposer's fingertip grasp where the power grasp leaves a finger off the surface
+    # (ProposerConfig.fingertip_gap, m; 0: power grasps only).
+    fingertip_gap: float = ProposerConfig.fingertip_gap
     # The generated image's perturbation.
     hallucination: HallucinationConfig = dc.field(default_factory=HallucinationConfig)
 
@@ -117,7 +120,8 @@ class OfflineHumanGraspSource:
         self.geometry = geometry
         self.config = config or SourceConfig()
         self._proposer = HumanGraspProposer(
-            geometry=geometry, config=ProposerConfig(hand_scale=hand_scale)
+            geometry=geometry,
+            config=ProposerConfig(hand_scale=hand_scale, fingertip_gap=self.config.fingertip_gap),
         )
 
     def _approaches_W(
