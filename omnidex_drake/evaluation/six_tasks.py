@@ -214,9 +214,9 @@ class EvalConfig:
     demo_hand_scale: float = 1.0
     # Grasp candidates a job may try when retargeting or the arm's IK rejects one (the main
     # job's default, JobConfig.max_candidates).
-    max_candidates: int = 20
+    max_candidates: int = JobConfig.max_candidates
     # Checked candidates a job gathers before executing the best (JobConfig.rank_candidates).
-    rank_candidates: int = 3
+    rank_candidates: int = JobConfig.rank_candidates
     # The execution of every trial (force_feedback is set by the variant).
     execution: GraspRunConfig = dc.field(default_factory=GraspRunConfig)
 

@@ -104,6 +104,8 @@ class HumanGraspProposer:
     def __init__(self, *, geometry: ObjectGeometry, config: ProposerConfig | None = None):
         self.geometry = geometry
         self.config = config or ProposerConfig()
+        if not self.config.fingertip_gap >= 0.0:
+            raise ValueError(f"fingertip_gap must be >= 0, got {self.config.fingertip_gap}")
         self._skeleton = DEFAULT_SKELETON.scaled(self.config.hand_scale)
 
     def _hand(self, curl: dict[str, float], abduction: float) -> HumanHand:
@@ -155,8 +157,6 @@ class HumanGraspProposer:
             raise ValueError(
                 f"the approach toward {target} along {d} misses the {part or 'object'}"
             )
-        if not self.config.fingertip_gap >= 0.0:
-            raise ValueError(f"fingertip_gap must be >= 0, got {self.config.fingertip_gap}")
         best = self._best_roll(d=d, up=up, hit=hit, part=part, gap=self.config.palm_gap)
         if self.config.fingertip_gap > 0.0 and (best is None or not all(best[1][3].values())):
             tips = self._best_roll(d=d, up=up, hit=hit, part=part, gap=self.config.fingertip_gap)
