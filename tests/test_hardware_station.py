@@ -34,18 +34,19 @@ from omnidex_drake.station.drivers import (
 )
 from omnidex_drake.station.hardware_station import HardwareError, HardwareStation
 from omnidex_drake.station.scenario import save_scenario
+from tests.emulator_links import CLEAN_RETRIES, CLEAN_STALE_PERIODS, CLEAN_TIMEOUT_S
 from tests.test_cli import run
 
 SCENARIOS = Path(__file__).parents[1] / "diagrams" / "scenarios"
-# The emulators share the test's two cores with the real-time loop, so a reply can miss its
-# timeout and a poll can come late while nothing is wrong with the link: one retry and four
-# periods before stale data, as in diagrams/scenarios/hil.yaml. The fault tests below set
-# their own (stale_periods = 2, a link that never answers).
+# The emulators share the test's cores with the real-time loop, so a reply can miss its timeout
+# and a poll can come late while nothing is wrong with the link: the clean runs wait longer
+# than the fault-detecting defaults (tests/emulator_links). The fault tests below set their
+# own (stale_periods = 2, a link that never answers).
 TRANSPORTS = {
-    "serial": SerialTransportConfig(timeout_s=0.015, retries=1),
-    "modbus-rtu": ModbusRtuTransportConfig(timeout_s=0.03, retries=1),
-    "modbus-tcp": ModbusTcpTransportConfig(timeout_s=0.03, retries=1),
-    "can": CanTransportConfig(timeout_s=0.03, retries=1),
+    "serial": SerialTransportConfig(timeout_s=CLEAN_TIMEOUT_S, retries=CLEAN_RETRIES),
+    "modbus-rtu": ModbusRtuTransportConfig(timeout_s=CLEAN_TIMEOUT_S, retries=CLEAN_RETRIES),
+    "modbus-tcp": ModbusTcpTransportConfig(timeout_s=CLEAN_TIMEOUT_S, retries=CLEAN_RETRIES),
+    "can": CanTransportConfig(timeout_s=CLEAN_TIMEOUT_S, retries=CLEAN_RETRIES),
 }
 
 
@@ -53,7 +54,7 @@ def _emulated(scenario: Scenario, transport="serial", period_s=0.04) -> Scenario
     s = dc.replace(scenario, cameras={})
     hand = InspireHandDriver(transport=TRANSPORTS[transport], emulate=True)
     hand.driver.period_s = period_s
-    hand.driver.stale_periods = 4
+    hand.driver.stale_periods = CLEAN_STALE_PERIODS
     s.drivers = {"arm": KinovaArmDriver(emulate=True), "hand": hand}
     return s
 

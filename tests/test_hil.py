@@ -10,11 +10,17 @@ import pytest
 
 from omnidex_drake.hardware.hil import FAULTS, HilConfig, hil_command, run_hil_grasp
 from omnidex_drake.hardware.inspire_emulator import TRANSPORTS
+from tests.emulator_links import CLEAN_RETRIES, CLEAN_STALE_PERIODS, CLEAN_TIMEOUT_S
 
 
 @pytest.mark.parametrize("transport", ["serial", "can"])
 def test_clean_grasp_locks_every_finger(tmp_path, transport):
-    config = HilConfig(transport=transport)
+    config = HilConfig(
+        transport=transport,
+        timeout_s=CLEAN_TIMEOUT_S,
+        retries=CLEAN_RETRIES,
+        stale_periods=CLEAN_STALE_PERIODS,
+    )
     outcome = run_hil_grasp(config=config, out_dir=tmp_path)
     print(f"{transport}: {outcome.loop_rate_hz:.1f} Hz, forces {outcome.final_force_n}")
     assert outcome.success, outcome.failure

@@ -28,6 +28,7 @@ from omnidex_drake.hardware.inspire_emulator import (
     InspireEmulatorConfig,
 )
 from omnidex_drake.hardware.inspire_transports import InspireHand, make_transport
+from tests.emulator_links import CLEAN_RETRIES, CLEAN_STALE_PERIODS, CLEAN_TIMEOUT_S
 
 # Every DoF at its own angle and with its own sensor offset, so that a mixed-up device order or
 # unit shows.
@@ -92,9 +93,14 @@ def test_the_comparison_flags_a_run_that_differs():
 
 @pytest.mark.parametrize("transport", TRANSPORTS)
 def test_hil_grasp_matches_the_pure_simulation(tmp_path, transport):
-    # The clean-run timeout of every link is 30 ms (the serial default of 15 ms is sized for
-    # fault detection): on the shared 2-core machine a scheduling hiccup must not end the run.
-    config = HilConfig(transport=transport, timeout_s=0.03)
+    # A clean run's link waits longer than the fault-detecting defaults (tests/emulator_links):
+    # on a shared, loaded machine a scheduling hiccup must not end the run.
+    config = HilConfig(
+        transport=transport,
+        timeout_s=CLEAN_TIMEOUT_S,
+        retries=CLEAN_RETRIES,
+        stale_periods=CLEAN_STALE_PERIODS,
+    )
     outcome = run_hil_grasp(config=config, out_dir=tmp_path)
     cmp = SimComparison(**outcome.sim_comparison)
     print(

@@ -14,12 +14,14 @@ drivers:
     emulate: true
   hand: !InspireHandDriver
     # !SerialTransportConfig, !ModbusRtuTransportConfig, !ModbusTcpTransportConfig or
-    # !CanTransportConfig: the emulator serves the link named here. A timeout below the
-    # period even with one retry (2 × 15 ms < 40 ms): a lost reply is known in the same update (hardware/hil.py
-    # DEFAULT_TIMEOUT_S). The retry, and stale data only after four periods without a
-    # successful poll, are for the emulator sharing the machine's cores with the real-time
-    # loop; real devices (hardware.yaml) need neither.
-    transport: !SerialTransportConfig {timeout_s: 0.015, retries: 1}
+    # !CanTransportConfig: the emulator serves the link named here. The emulator answers from a
+    # thread of this process, which shares the machine's cores with the real-time loop and
+    # whatever else runs: on a loaded 2-core machine replies came later than 15 ms (two busy
+    # processes beside it, 2026-12-22), so this emulated link waits 100 ms with one retry, and
+    # data count as stale only after eight periods without a successful poll. Real devices
+    # (hardware.yaml) answer within milliseconds and keep tight timeouts, so a lost reply is
+    # known in the same update (hardware/hil.py DEFAULT_TIMEOUT_S).
+    transport: !SerialTransportConfig {timeout_s: 0.1, retries: 1}
     # 40 ms: a 2-core machine running other work keeps up with it; real links manage 20 ms.
-    driver: {period_s: 0.04, safe_action: hold, stale_periods: 4}
+    driver: {period_s: 0.04, safe_action: hold, stale_periods: 8}
     emulate: true

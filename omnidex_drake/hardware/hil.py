@@ -149,6 +149,11 @@ class HilConfig:
     period_s: float = 0.04
     # Transaction timeout (s) of the link; 0 = DEFAULT_TIMEOUT_S of the transport.
     timeout_s: float = 0.0
+    # Retries of a failed transaction before it is a fault (the link's own retries).
+    retries: int = 0
+    # Stale data: successive successful polls this many periods apart (wall time) is a fault
+    # (InspireHandDriverConfig.stale_periods).
+    stale_periods: int = 2
     # Real-time run length (s).
     duration_s: float = 2.4
     # Per-finger force target F_target (N), one value for every finger.
@@ -287,6 +292,11 @@ class _Grasp:
 def _grasp(c: HilConfig) -> _Grasp:
     if c.period_s <= 0 or c.duration_s <= 0 or c.close_time_s <= 0:
         raise ValueError("period_s, duration_s and close_time_s must be positive")
+    if c.timeout_s < 0 or c.retries < 0 or c.stale_periods < 0:
+        raise ValueError(
+            f"timeout_s, retries and stale_periods must be >= 0, got {c.timeout_s}, "
+            f"{c.retries} and {c.stale_periods}"
+        )
     spec = load_hand_spec("inspire")
     codec = InspireCodec(spec=spec)
     q_open, q_closed = codec.lower.copy(), codec.upper.copy()
@@ -514,7 +524,7 @@ def run_hil_grasp(*, config: HilConfig | None = None, out_dir: Path | None = Non
     with InspireEmulator(config=emu_config) as emu:
         hand = InspireHand(
             transport=make_transport(
-                config=emu.transport_config(name=c.transport, timeout_s=timeout)
+                config=emu.transport_config(name=c.transport, timeout_s=timeout, retries=c.retries)
             )
         )
         with hand:
@@ -526,6 +536,7 @@ def run_hil_grasp(*, config: HilConfig | None = None, out_dir: Path | None = Non
                     config=InspireHandDriverConfig(
                         period_s=c.period_s,
                         safe_action=c.safe_action,
+                        stale_periods=c.stale_periods,
                         force_ceiling_n=list(ceiling),
                     ),
                 ),
