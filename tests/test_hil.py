@@ -76,6 +76,10 @@ def test_bad_input_exits_2_naming_the_allowed_values(tmp_path, capsys):
     assert not (tmp_path / "outcome.json").exists()
     with pytest.raises(ValueError, match="no-reply"):
         run_hil_grasp(config=HilConfig(inject="gremlins"))
+    for bad in ({"retries": -1}, {"stale_periods": -2}, {"timeout_s": -0.1}):
+        with pytest.raises(ValueError, match="must be >= 0"):
+            run_hil_grasp(config=HilConfig(**bad), out_dir=tmp_path)
+    assert not (tmp_path / "outcome.json").exists()
 
 
 def test_omnidex_hil_command_line_names_a_bad_transport(tmp_path):
