@@ -596,6 +596,14 @@ def evaluate(
         list[str] | None,
         typer.Option("--object", help="Only trials of these objects (repeat or comma list)."),
     ] = None,
+    trial_name: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--trial",
+            help="Only the suite trials of these names, e.g. can_point (repeat or comma list; "
+            "omnidex eval --list-trials shows them).",
+        ),
+    ] = None,
     variants: Annotated[
         str, typer.Option(help="Method variants, a comma list of: full, no_force, no_transfer.")
     ] = "full,no_force,no_transfer",
@@ -606,16 +614,30 @@ def evaluate(
         bool,
         typer.Option(help="A representative subset: the first trial of each task, one hand."),
     ] = False,
+    list_trials: Annotated[
+        bool, typer.Option("--list-trials", help="Print the suite's trials and exit.")
+    ] = False,
 ) -> None:
     """The six-task evaluation (the paper's Table III) with the "w/o force" and "w/o transfer"
     ablations; writes results.csv, results.md and plots."""
     from omnidex_drake.evaluation.six_task_report import table_iii
-    from omnidex_drake.evaluation.six_tasks import EvalConfig, run_evaluation
+    from omnidex_drake.evaluation.six_tasks import EvalConfig, run_evaluation, six_task_suite
+
+    if list_trials:
+        from rich.table import Table
+
+        table = Table("task", "trial", "object", "prompt")
+        for task_name, specs in six_task_suite().items():
+            for t in specs:
+                table.add_row(task_name, t.name, t.object, t.prompt)
+        console.print(table)
+        return
 
     hands = _names(hand)
     config = EvalConfig(
         tasks=_names(task),
         objects=_names(object_name),
+        trial_names=_names(trial_name),
         variants=_names([variants]),
         trials=trials,
         processes=processes,

@@ -167,6 +167,14 @@ def test_the_plan_covers_hands_variants_tasks_and_repetitions():
     assert [r.trial for r in quick[:6]] == [SUITE[t][0] for t in TASKS]
     mugs = plan_runs(config=EvalConfig(hands=["leap"], objects=["mug"], tasks=["handover"]))
     assert [(r.hand, r.trial.key) for r in mugs] == [("leap", "handover/mug")] * 3
+    # by trial name: every task's trial of that name, with the other filters
+    named = plan_runs(config=EvalConfig(trial_names=["can_point", "egg"], variants=["full"]))
+    assert [r.id for r in named] == [
+        f"{h}-full-{t}-0"
+        for h in ("inspire", "leap", "shadow")
+        for t in ("region_point-can_point", "fragile-egg")
+    ]
+    assert not plan_runs(config=EvalConfig(trial_names=["egg"], tasks=["semantic"]))
 
 
 def test_eval_config_round_trips_yaml_and_rejects_unknown_names():
@@ -180,6 +188,8 @@ def test_eval_config_round_trips_yaml_and_rejects_unknown_names():
         EvalConfig(hands=["robotiq"], tasks=["juggle"]).validate()
     with pytest.raises(ValueError, match="unknown variant"):
         plan_runs(config=EvalConfig(variants=["no_camera"]))
+    with pytest.raises(ValueError, match=r"unknown trial name\(s\) \['can_pont'\].*'can_point'"):
+        plan_runs(config=EvalConfig(trial_names=["can_pont"]))
 
 
 def _row(hand, variant, task, obj, success, rating, failure="", error="", damage=False):
@@ -331,3 +341,18 @@ def test_the_eval_command_refuses_unknown_names(tmp_path):
     assert result.returncode == 2
     assert "robotiq" in result.stderr and "juggle" in result.stderr
     assert not (tmp_path / "results.csv").exists()
+
+
+def test_the_eval_command_lists_the_suite_and_filters_by_trial_name(tmp_path):
+    from typer.testing import CliRunner
+
+    from omnidex_drake.cli import app
+
+    listed = CliRunner().invoke(app, ["eval", "--list-trials", "--out", str(tmp_path)])
+    assert listed.exit_code == 0, listed.output
+    for specs in SUITE.values():
+        for t in specs:
+            assert t.name in listed.output
+    assert not (tmp_path / "results.csv").exists()
+    bad = CliRunner().invoke(app, ["eval", "--trial", "can_pont", "--out", str(tmp_path)])
+    assert bad.exit_code != 0 and "can_pont" in str(bad.output) + str(bad.exception)

@@ -188,6 +188,9 @@ class EvalConfig:
     tasks: list[str] = dc.field(default_factory=list)
     # Only the trials whose target is one of these catalogue objects; empty: every object.
     objects: list[str] = dc.field(default_factory=list)
+    # Only the suite trials of these names (``TrialSpec.name``, e.g. "can_point"; every task's
+    # trial of that name); empty: every trial. For re-running a few trials of a table.
+    trial_names: list[str] = dc.field(default_factory=list)
     # Method variants (VARIANTS).
     variants: list[str] = dc.field(default_factory=lambda: list(VARIANTS))
     # Trials per cell: repetitions of each suite trial for every hand and variant, each with
@@ -231,6 +234,11 @@ class EvalConfig:
             ("task", self.tasks, list(TASKS)),
             ("object", self.objects, available_objects()),
             ("variant", self.variants, list(VARIANTS)),
+            (
+                "trial name",
+                self.trial_names,
+                sorted({t.name for ts in six_task_suite().values() for t in ts}),
+            ),
         ):
             bad = [g for g in given if g not in known]
             if bad:
@@ -279,7 +287,10 @@ def plan_runs(*, config: EvalConfig) -> list[TrialRun]:
         for variant in config.variants:
             for task in tasks:
                 trials = [
-                    t for t in suite[task] if not config.objects or t.object in config.objects
+                    t
+                    for t in suite[task]
+                    if (not config.objects or t.object in config.objects)
+                    and (not config.trial_names or t.name in config.trial_names)
                 ]
                 if config.quick:
                     trials = trials[:1]
