@@ -11,8 +11,9 @@
     omnidex run     [--hand NAME] [--object NAME | --mesh PATH --mass KG] [--prompt TEXT]
                     [--point U V | --mask FILE | --demo FILE] [--task NAME] [--no-force]
                     [--no-transfer] [--hallucinate] --out DIR       (the main job)
-    omnidex eval    [--hand NAMES] [--task NAMES] [--object NAMES] [--variants LIST]
-                    [--trials N] [--processes N] [--quick] --out DIR  (the six tasks)
+    omnidex eval    [--hand NAMES] [--task NAMES] [--object NAMES] [--trial NAMES]
+                    [--variants LIST] [--trials N] [--processes N] [--quick] [--list-trials]
+                    --out DIR                                          (the six tasks)
     omnidex hil     [--transport serial|modbus-rtu|modbus-tcp|can] [--inject FAULT] --out DIR
     omnidex list
 
