@@ -237,7 +237,7 @@ class EvalConfig:
             (
                 "trial name",
                 self.trial_names,
-                sorted({t.name for ts in six_task_suite().values() for t in ts}),
+                sorted({t.name for ts in SUITE.values() for t in ts}),
             ),
         ):
             bad = [g for g in given if g not in known]

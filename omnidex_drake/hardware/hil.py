@@ -90,8 +90,10 @@ FAULTS = tuple(f.value.replace(" ", "-") for f in Fault) + DEVICE_FAULTS
 """The fault names ``HilConfig.inject`` accepts (spaces or underscores also accepted)."""
 
 DEFAULT_TIMEOUT_S = {"serial": 0.015, "modbus-rtu": 0.03, "modbus-tcp": 0.03, "can": 0.03}
-"""Per-link transaction timeout (s) that works with a 40 ms period on a loaded 2-core machine
-(tests/test_inspire_system.py): below the period, so a lost reply is known in the same update."""
+"""Per-link transaction timeout (s), sized for fault detection at the 40 ms period: below the
+period, so a lost reply is known in the same update. On a loaded machine the in-process
+emulator can answer later than this; clean runs there set ``HilConfig.timeout_s``, ``retries``
+and ``stale_periods`` higher (tests/emulator_links.py)."""
 
 # ---- how closely a clean HIL run must follow the pure simulation (compare_hil_to_sim) ---------
 #
