@@ -57,23 +57,37 @@ def test_commands_are_clamped_to_the_joint_limits():
     np.testing.assert_array_equal(desired(servo, context), [1.5, -1.0, 0.0, 0.0])
 
 
-def test_force_at_the_ceiling_latches_the_measured_position_per_finger():
+def test_force_at_the_ceiling_holds_the_set_point_per_finger():
     servo, context = make_servo()
+    servo.set_initial_position(context, [0.7, -0.5])  # the set-point the servo applies now
     fix(servo, context, q=[1.2, -0.8], limit=[5, 5], q_meas=[0.6, -0.3], force=[5.0, 1.0])
     q_d = desired(servo, context)[:2]
-    assert q_d[0] == pytest.approx(0.6)  # finger 0 reached its ceiling: holds where it is
+    # finger 0 reached its ceiling: it keeps the set-point it had (0.1 rad past where it
+    # is: the PD gap that presses), not its measured position, nor the new command
+    assert q_d[0] == pytest.approx(0.7)
     assert q_d[1] == pytest.approx(-0.8)  # finger 1 did not: still commanded
-    # It keeps holding even when the force later drops (the held set-point does not creep).
+    # It keeps holding when the command closes on and the force later drops (the held
+    # set-point does not creep).
     fix(servo, context, q=[1.4, -0.8], limit=[5, 5], q_meas=[0.61, -0.5], force=[3.0, 1.0])
-    assert desired(servo, context)[0] == pytest.approx(0.6)
+    assert desired(servo, context)[0] == pytest.approx(0.7)
+
+
+def test_a_held_set_point_is_never_beyond_the_command():
+    servo, context = make_servo()
+    servo.set_initial_position(context, [0.9, -0.5])
+    # the command opened to 0.8 (still past the measured 0.6) as the force hit the ceiling:
+    # the finger holds the command, not the earlier, more closed set-point
+    fix(servo, context, q=[0.8, -0.8], limit=[5, 5], q_meas=[0.6, -0.3], force=[5.0, 0.0])
+    assert desired(servo, context)[0] == pytest.approx(0.8)
 
 
 def test_an_opening_command_releases_the_latch():
     servo, context = make_servo()
-    fix(servo, context, q=[1.2, -0.8], limit=[5, 5], q_meas=[0.6, -0.3], force=[6.0, 6.0])
-    np.testing.assert_allclose(desired(servo, context)[:2], [0.6, -0.3])
+    servo.set_initial_position(context, [0.7, -0.5])
+    fix(servo, context, q=[1.2, -0.8], limit=[5, 5], q_meas=[0.6, -0.3], force=[5.0, 5.0])
+    np.testing.assert_allclose(desired(servo, context)[:2], [0.7, -0.5])
     # commands that open past the held positions go through and release the latch
-    fix(servo, context, q=[0.2, -0.1], limit=[5, 5], q_meas=[0.6, -0.3], force=[6.0, 6.0])
+    fix(servo, context, q=[0.2, -0.1], limit=[5, 5], q_meas=[0.6, -0.3], force=[5.0, 5.0])
     np.testing.assert_allclose(desired(servo, context)[:2], [0.2, -0.1])
     held = context.get_discrete_state(0).get_value()[:2]
     np.testing.assert_array_equal(held, [0.0, 0.0])
@@ -117,5 +131,6 @@ def test_an_actuator_that_moves_no_finger_is_never_force_limited():
         update_period=0.001,
     )
     context = servo.CreateDefaultContext()
-    fix(servo, context, q=[1.0, 0.8], limit=[5, 5], q_meas=[0.5, 0.2], force=[9.0])
-    np.testing.assert_allclose(desired(servo, context)[:2], [0.5, 0.8])
+    servo.set_initial_position(context, [0.6, 0.3])
+    fix(servo, context, q=[1.0, 0.8], limit=[9, 5], q_meas=[0.5, 0.2], force=[9.0])
+    np.testing.assert_allclose(desired(servo, context)[:2], [0.6, 0.8])

@@ -121,8 +121,12 @@ def test_the_default_hand_closes_on_the_default_object():
     s = Scenario()
     s.cameras = {}
     summary = run_hand_closing(scenario=s, duration=2.2, close_start=0.1, close_time=1.5)
-    assert set(summary.fingers_in_contact) >= {"thumb", "index", "middle"}
-    assert all(v < 40.0 for v in summary.max_finger_force_N.values())
+    # open-loop to the closed posture: every finger reaches its 10 N ceiling and holds it
+    # there; the can settles against the thumb and at least two fingers (with the ceilings
+    # held, the index ends off the can, which the others press 2.3 cm aside)
+    contact = set(summary.fingers_in_contact)
+    assert "thumb" in contact and len(contact - {"thumb"}) >= 2, contact
+    assert all(8.0 < v < 40.0 for v in summary.max_finger_force_N.values())
     assert -3e-3 < summary.object_final_xyz_m[2] < 0.03  # squeezed, not thrown or sunk
     assert summary.object_displacement_m < 0.06  # still in the hand
     assert summary.max_coupler_error_rad < 1e-3

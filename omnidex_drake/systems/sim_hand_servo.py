@@ -2,12 +2,17 @@
 
 Real dexterous hands close each actuator toward its position set-point and stop it when the
 finger's force reaches the force set-point (Inspire: FORCE_SET; the actuator then holds, STATUS 3
-"force-limit reached", manual S1). This system gives the simulated hand the same behaviour
-behind the station's ``hand.position`` / ``hand.force_limit`` ports: it clamps every command to
-the actuated joint's limits, and when a finger's measured force is at or above an actuator's
-ceiling while the command asks to close further, it latches the actuator's current position as
-its set-point until the command opens past it. The output feeds the plant's implicit PD
-(desired state, zero desired velocity).
+"force-limit reached", manual S1, and its non-backdrivable lead screw keeps the finger, and so
+its force, where it stopped). This system gives the simulated hand the same behaviour behind
+the station's ``hand.position`` / ``hand.force_limit`` ports: it clamps every command to the
+actuated joint's limits, and when a finger's measured force is at or above an actuator's
+ceiling while the command asks to close further, it holds the actuator's set-point of that
+moment (the command it was following, or the new command where that opens further) until the
+command opens past it. It holds the set-point, not the measured position: under the plant's
+PD the gap between the two is what presses, and holding the measurement let the grip relax
+(the Leap's thumb and ring fell from their 3 N ceiling to 2.0 and 0.8 N before the lift of
+its can at the marked point, 2026-12-22). The output feeds the plant's implicit PD (desired
+state, zero desired velocity).
 """
 
 import numpy as np
@@ -33,7 +38,7 @@ class SimHandServo(LeafSystem):
     its finger (-1: none, never force-limited); ``desired_state`` is [q_d; v_d] with
     v_d = 0. All of it is computed in a periodic discrete update every ``update_period``
     seconds (the servo rate), so the output is a plain state read with one period of latency,
-    as on the real hand. Discrete state: group 0 = [held flag, held position] per actuator,
+    as on the real hand. Discrete state: group 0 = [held flag, held set-point] per actuator,
     group 1 = the desired state.
     """
 
@@ -98,11 +103,15 @@ class SimHandServo(LeafSystem):
         finger_force = self._force_measured.Eval(context)
         force = np.where(self._finger >= 0, finger_force[self._finger], 0.0)
         q_meas = np.clip(self._position_measured.Eval(context), self._lower, self._upper)
-        # Release actuators whose command now opens past the held position.
+        # Release actuators whose command now opens past the held set-point.
         held &= self._sign * (cmd - q_hold) > 0
-        # Latch actuators whose finger force reached the ceiling while still closing.
+        # Hold the set-point of actuators whose finger force reached the ceiling while the
+        # command still closes further: the one they were following, or the command where it
+        # opens further (never beyond the command).
         latch = ~held & (force >= np.maximum(limit, 0.0)) & (self._sign * (cmd - q_meas) > 0)
-        q_hold[latch] = q_meas[latch]
+        q_last = context.get_discrete_state(self._desired).get_value()[: self._n]
+        q_set = np.where(self._sign * (cmd - q_last) >= 0, q_last, cmd)
+        q_hold[latch] = q_set[latch]
         held |= latch
         discrete_state.set_value(int(self._latch), np.concatenate([held.astype(float), q_hold]))
         q_d = np.where(held, q_hold, cmd)
