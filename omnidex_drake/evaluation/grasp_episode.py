@@ -84,7 +84,8 @@ class GraspRunConfig:
     # A locked finger whose force falls below this share of F_target closes on until it is
     # back at F_target, never past q_squeeze (0: a locked finger never moves again, the
     # literal paper Eq. 3). The grip's forces fall off after the locks as the object settles
-    # in the hand; 0.5 kept the six-task results and added successes (2026-12-21, README).
+    # in the hand; 0.5 kept the six-task results and added successes (2026-12-21,
+    # diagrams/eval_history.md).
     regrip_fraction: float = 0.5
     # Close through the grasp pose q_grasp (all fingers touch together) rather than straight
     # from q_pre to q_squeeze.

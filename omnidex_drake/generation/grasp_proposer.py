@@ -51,8 +51,8 @@ class ProposerConfig:
     # the palm this far from it (m; 0: never): the fingers then meet the surface with their
     # tips, as a person takes a cap, a handle or a neck that the palm cannot wrap. The
     # better-scoring of the two is kept. 2 cm: over the six-task suite's 72 full-method jobs
-    # it turned 3 failures into successes and 1 success into a drop (22 against 20; README
-    # "Fingertip grasps").
+    # it turned 3 failures into successes and 1 success into a drop (22 against 20;
+    # diagrams/eval_history.md, "fingertip grasps on").
     fingertip_gap: float = 0.02
     # Half-thickness of the palm and of a finger around its keypoints (the keypoints are joint
     # centres), m; anthropometric, adult hand.
