@@ -110,3 +110,25 @@ def test_unknown_parts_are_named():
         next(
             iter(source.candidates(X_CO=X_CO, X_WC=X_WC, p_WR=P_WR, part="body", free_part="body"))
         )
+
+
+def test_a_part_on_top_is_approached_from_above_first():
+    bottle = OfflineHumanGraspSource(geometry=ObjectGeometry(object_name="bottle"))
+
+    def first(source, **kw):
+        return next(iter(source.candidates(X_CO=X_CO, X_WC=X_WC, p_WR=P_WR, **kw))).description
+
+    # the cap sits on top of the bottle: from above; the body is no higher than the bottle's
+    # middle: the default order (45° first)
+    assert first(bottle, part="cap").startswith("tilt 90°")
+    assert first(bottle, part="body").startswith("tilt 45°")
+    # a target point keeps the default order even on the cap's top (its approaches need
+    # only come into the surface there)
+    lo, hi = bottle.geometry.bounding_box(part="cap")
+    top = bottle.geometry.nearest(np.array([0.0, 0.0, hi[2] + 0.01]), part="cap")[1]
+    assert first(bottle, part="cap", target_O=top).startswith("tilt 45°")
+    # above_facing_min above 1 turns the rule off
+    never = OfflineHumanGraspSource(
+        geometry=bottle.geometry, config=SourceConfig(above_facing_min=1.5)
+    )
+    assert first(never, part="cap").startswith("tilt 45°")

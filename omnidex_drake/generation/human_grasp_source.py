@@ -77,6 +77,14 @@ class SourceConfig:
     # An object lower than this (m) is approached from above first (steepest tilt first): a
     # hand cannot wrap it from the side without touching the table.
     low_object_m: float = 0.07
+    # A named part on top of the object is approached from above first, as a person takes a
+    # cap: one whose direction from the object's centre (bounding-box centres) is at a cosine
+    # of at least this to the vertical (0.7: within 45°; above 1: never). Not for a prompt's
+    # target point, whose approaches ``min_facing`` already restricts. Tried on the six-task
+    # trials (2026-12-22): the Shadow dropped the bottle by its cap from 45° and held it
+    # from above; the rule applied to target points too lost the Inspire's can at the
+    # marked point (held from 45°, slipped from above).
+    above_facing_min: float = 0.7
     # With no part or point, the palm heads for this fraction of the object's height.
     height_fraction: float = 0.7
     # An approach must come into a target point's surface: cos(angle to the inward normal) ≥
@@ -125,10 +133,12 @@ class OfflineHumanGraspSource:
         )
 
     def _approaches_W(
-        self, *, X_WO: RigidTransform, p_WR
+        self, *, X_WO: RigidTransform, p_WR, facing_O=None
     ) -> list[tuple[np.ndarray, np.ndarray, str]]:
-        """(approach, thumb-up direction, description) in W, in the config's order. From
-        above (tilt near 90°) the thumb points along the turned reach instead of up."""
+        """(approach, thumb-up direction, description) in W, in the config's order, the
+        steepest tilt first for a low object or a part in the direction ``facing_O`` (O) that
+        faces up (``SourceConfig.above_facing_min``). From above (tilt near 90°) the thumb
+        points along the turned reach instead of up."""
         reach = X_WO.translation() - np.asarray(p_WR, float)
         reach[2] = 0.0
         if np.linalg.norm(reach) < 1e-6:
@@ -137,7 +147,10 @@ class OfflineHumanGraspSource:
         out = []
         tilts = list(self.config.tilts_deg)
         lo, hi = self.geometry.bounding_box()
-        if hi[2] - lo[2] < self.config.low_object_m:  # lying down or small: from above first
+        up_facing = facing_O is not None and (
+            float(X_WO.rotation().multiply(facing_O)[2]) >= self.config.above_facing_min
+        )
+        if hi[2] - lo[2] < self.config.low_object_m or up_facing:  # from above first
             tilts.sort(reverse=True)
         for tilt in tilts:
             for yaw in self.config.yaws_deg:
@@ -220,7 +233,8 @@ class OfflineHumanGraspSource:
         R_OW = X_WO.rotation().inverse()
         target, n_O = self._target(part=part, target_O=target_O)
         produced, reasons = 0, []
-        for d_W, up_W, what in self._approaches_W(X_WO=X_WO, p_WR=p_WR):
+        facing_O = self._part_direction(part) if n_O is None else None
+        for d_W, up_W, what in self._approaches_W(X_WO=X_WO, p_WR=p_WR, facing_O=facing_O):
             d_O, up_O = R_OW.multiply(d_W), R_OW.multiply(up_W)
             if n_O is not None and -float(d_O @ n_O) < self.config.min_facing:
                 reasons.append(f"{what}: does not come into the target point's surface")
@@ -273,6 +287,16 @@ class OfflineHumanGraspSource:
         if part is None:
             target[2] = lo[2] + self.config.height_fraction * (hi[2] - lo[2])
         return target, None
+
+    def _part_direction(self, part: str | None) -> np.ndarray | None:
+        """The unit direction (O) from the centre of the object's bounding box to that of
+        ``part``'s; None for the whole object or a part centred within 1 cm of it."""
+        if part is None:
+            return None
+        lo, hi = self.geometry.bounding_box()
+        lo_p, hi_p = self.geometry.bounding_box(part=part)
+        v = 0.5 * (lo_p + hi_p) - 0.5 * (lo + hi)
+        return v / np.linalg.norm(v) if np.linalg.norm(v) > 0.01 else None
 
     def _blocked(self, *, target: np.ndarray, d_O: np.ndarray, part: str) -> bool:
         """Whether another part stands in front of ``part`` along the approach."""
