@@ -124,7 +124,7 @@ def test_a_part_on_top_is_approached_from_above_first():
     assert first(bottle, part="body").startswith("tilt 45°")
     # a target point keeps the default order even on the cap's top (its approaches need
     # only come into the surface there)
-    lo, hi = bottle.geometry.bounding_box(part="cap")
+    _, hi = bottle.geometry.bounding_box(part="cap")
     top = bottle.geometry.nearest(np.array([0.0, 0.0, hi[2] + 0.01]), part="cap")[1]
     assert first(bottle, part="cap", target_O=top).startswith("tilt 45°")
     # above_facing_min above 1 turns the rule off
