@@ -44,7 +44,7 @@ from pydrake.common.schema import Transform
 from pydrake.math import RigidTransform, RollPitchYaw
 
 from omnidex_drake.evaluation.contact_parts import intent_rating, intent_score
-from omnidex_drake.evaluation.grasp_episode import GraspRunConfig, run_grasp
+from omnidex_drake.evaluation.grasp_episode import GraspRunConfig, run_grasp, target_forces
 from omnidex_drake.evaluation.outcome import GraspOutcome
 from omnidex_drake.generation.human_grasp_source import (
     GraspSourceError,
@@ -75,6 +75,7 @@ from omnidex_drake.perception.object_pose import estimate_object_pose, pose_erro
 from omnidex_drake.perception.silhouette_pose import SilhouetteRenderer, estimate_pose_from_mask
 from omnidex_drake.planning import PlanningPlant
 from omnidex_drake.retarget import GraspRetargeter, grasp_balance, grasp_poses
+from omnidex_drake.retarget.grasp_wrench import HoldingForce, holding_force, recentring_shift
 from omnidex_drake.station import Scenario
 from omnidex_drake.station.observation import Observation, observe
 from omnidex_drake.station.scenario import HandConfig, ObjectConfig
@@ -155,6 +156,18 @@ class JobConfig:
     # evaluation's full method held 20 of 72 against 19 at 1 (2026-12-21: the Leap's paper
     # cup gained, nothing lost).
     rank_candidates: int = 3
+    # Ranking by the weight the grip can carry (retarget.grasp_wrench): a gathered grasp whose
+    # fingertips need more than this multiple of F_target to hold the object against gravity
+    # (frictional point contacts, the object's friction) runs after every grasp that needs
+    # less; 0 turns the ranking off. Of the 56 full-method grasps the six-task evaluation
+    # executed on 2026-12-22, 15 of the 19 needing at most 1.5 F_target held the object (two
+    # of the four failures never touched it), against 9 of the 37 needing more.
+    rank_hold_ratio: float = 1.5
+    # A grasp needing more than ``rank_hold_ratio`` F_target is retargeted once more with the
+    # human hand shifted sideways, by at most this far (m), to put the thumb-fingers axis over
+    # the centre of mass; the shifted grasp replaces it where it passes the checks and needs
+    # less force. 0 turns the shift off.
+    recentre_max_m: float = 0.04
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
     # The execution (planning, controller, sequencer, target force).
@@ -362,17 +375,51 @@ def run_job(
     rejected: list[str] = []
     outcome, chosen, generated_error = None, "", [0.0, 0.0]
     # grasps that passed the checks, waiting to be executed best first (rank_candidates)
-    ranked: list[tuple[float, int, str, object, list[float]]] = []
+    ranked: list[tuple[bool, float, int, str, object, list[float]]] = []
     executed = None
+    run_config = execution_config(config, fragile=request.fragile)
+    gravity_O = X_WO_planned.rotation().inverse().multiply(np.array([0.0, 0.0, -9.81]))
+
+    def hold_ratio(grasp) -> tuple[float, HoldingForce | None]:
+        """The force the grasp needs to carry the object, in units of its smallest F_target
+        (infinite where no frictional contact forces do; 0 with the ranking off)."""
+        if config.rank_hold_ratio <= 0 or geometry.mass_kg is None:
+            return 0.0, None
+        need = holding_force(
+            grasp=grasp,
+            mass_kg=geometry.mass_kg,
+            p_OScm=geometry.p_OScm,
+            friction=spec.friction,
+            gravity_O=gravity_O,
+        )
+        forces = target_forces(grasp=grasp, config=run_config, object_spec=spec)
+        return need.force_N / min(forces[f] for f in need.touching or forces), need
+
+    def checked(hand_O):
+        """The robot grasp of ``hand_O`` and why it is rejected ("" when it is not)."""
+        result = retargeter.retarget(hand_O)
+        if not result.success:
+            return None, f"retargeting {result.status}", result
+        grasp = grasp_poses(
+            retargeter, result, object_name=spec.name, squeeze_offset=config.squeeze_offset
+        )
+        short = _thumb_short_of_surface(grasp, config.thumb_reach_tolerance_m) or (
+            no_thumb_opposition(
+                grasp,
+                max_cosine=config.max_thumb_opposition,
+                min_touching=config.min_touching_fingers,
+            )
+        )
+        return grasp, short, result
 
     def execute_best():
         """Runs the best gathered grasp; None (and the next one is due) on an IK rejection."""
-        ranked.sort(key=lambda r: r[:2])
-        _, k, description, grasp, error = ranked.pop(0)
+        ranked.sort(key=lambda r: r[:3])
+        _, _, k, description, grasp, error = ranked.pop(0)
         result = run_grasp(
             scenario=scene,
             grasp=grasp,
-            config=execution_config(config, fragile=request.fragile),
+            config=run_config,
             out_dir=out,
             meshcat=meshcat,
             progress=progress,
@@ -428,29 +475,42 @@ def run_job(
             # object where it is observed)
             X_CgO_used = X_CgO if config.transfer else X_CO
             hand_O = aligned.transformed(X_CgO_used.inverse(), "object")
-            result = retargeter.retarget(hand_O)
-            if not result.success:
-                rejected.append(f"{candidate.description}: retargeting {result.status}")
-                lap(f"retarget_{k}", f"rejected ({result.status})")
-                continue
-            grasp = grasp_poses(
-                retargeter, result, object_name=spec.name, squeeze_offset=config.squeeze_offset
-            )
-            short = _thumb_short_of_surface(
-                grasp, config.thumb_reach_tolerance_m
-            ) or no_thumb_opposition(
-                grasp,
-                max_cosine=config.max_thumb_opposition,
-                min_touching=config.min_touching_fingers,
-            )
+            grasp, short, result = checked(hand_O)
             if short:
                 rejected.append(f"{candidate.description}: {short}")
                 lap(f"retarget_{k}", f"rejected ({short})")
                 continue
-            lap(f"retarget_{k}", f"{result.solver}, {1000 * result.solve_time_s:.0f} ms")
+            description = candidate.description
+            ratio, need = hold_ratio(grasp)
+            if ratio > config.rank_hold_ratio and config.recentre_max_m > 0:
+                e_O = recentring_shift(
+                    grasp=grasp,
+                    touching=need.touching,
+                    p_OScm=geometry.p_OScm,
+                    gravity_O=gravity_O,
+                    max_shift_m=config.recentre_max_m,
+                )
+                if e_O is not None:
+                    shifted, why, _ = checked(hand_O.transformed(RigidTransform(e_O), "object"))
+                    shifted_ratio = hold_ratio(shifted)[0] if not why else np.inf
+                    if shifted_ratio < ratio:
+                        grasp, ratio = shifted, shifted_ratio
+                        description += f", shifted {1000 * np.linalg.norm(e_O):.0f} mm"
+            lap(
+                f"retarget_{k}",
+                f"{result.solver}, {1000 * result.solve_time_s:.0f} ms, "
+                f"holds with {ratio:.2f} F_target",
+            )
             cos = grasp_balance(grasp=grasp).thumb_opposition
             ranked.append(
-                (1.0 if cos is None else cos, k, candidate.description, grasp, generated_error)
+                (
+                    bool(ratio > config.rank_hold_ratio),
+                    1.0 if cos is None else cos,
+                    k,
+                    description,
+                    grasp,
+                    generated_error,
+                )
             )
             if len(ranked) < config.rank_candidates:
                 continue

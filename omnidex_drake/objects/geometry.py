@@ -55,6 +55,12 @@ class ObjectGeometry:
             body = plant.GetBodyByName(spec.body, instance)
             self.parts = {p.name: list(p.geometries) for p in spec.parts}
             self.name = spec.name
+        # The mass (kg) and centre of mass in O of the model's inertial; None for a bare mesh,
+        # whose model has none.
+        self.mass_kg: float | None = None if object_mesh is not None else body.default_mass()
+        self.p_OScm: np.ndarray | None = (
+            None if object_mesh is not None else np.asarray(body.default_com(), float)
+        )
         plant.WeldFrames(plant.world_frame(), body.body_frame())
         plant.Finalize()
         self._scene_graph: SceneGraph = scene_graph
