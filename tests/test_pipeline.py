@@ -100,31 +100,50 @@ def test_omnidex_run_grasps_the_default_object(tmp_path):
     assert "SUCCESS" in (tmp_path / "summary.md").read_text()
 
 
-def test_ranked_candidates_run_the_best_opposed_thumb_first(tmp_path, monkeypatch):
-    """``rank_candidates``: of the checked grasps gathered, the one whose thumb pushes most
-    squarely against the fingers is executed first; 1 keeps the source's order. The arm's
-    plan is replaced by an IK rejection so that every checked grasp is executed in turn."""
+def test_ranked_candidates_run_those_that_carry_the_object_then_the_best_opposed_first(
+    tmp_path, monkeypatch
+):
+    """``rank_candidates``: of the checked grasps gathered, those whose fingertips carry the
+    object with at most ``rank_hold_ratio`` F_target run first, each group the one whose
+    thumb pushes most squarely against the fingers first; 1 keeps the source's order. The
+    arm's plan is replaced by an IK rejection so that every checked grasp is executed in
+    turn."""
     from types import SimpleNamespace
 
     from omnidex_drake.evaluation import pipeline
+    from omnidex_drake.evaluation.grasp_episode import target_forces
     from omnidex_drake.retarget import grasp_balance
 
-    def executed_cosines(rank: int) -> list[float]:
-        seen = []
+    needs = {}
+    real_holding_force = pipeline.holding_force
 
-        def rejecting_run_grasp(*, grasp, **_):
-            seen.append(grasp_balance(grasp=grasp).thumb_opposition)
+    def recording_holding_force(*, grasp, **kw):
+        needs[id(grasp)] = real_holding_force(grasp=grasp, **kw)
+        return needs[id(grasp)]
+
+    monkeypatch.setattr(pipeline, "holding_force", recording_holding_force)
+
+    def executed_keys(rank: int) -> list[tuple[bool, float]]:
+        seen = []
+        config = JobConfig(max_candidates=8, rank_candidates=rank)
+
+        def rejecting_run_grasp(*, grasp, config: object, **_):
+            need = needs[id(grasp)]
+            forces = target_forces(grasp=grasp, config=config)
+            ratio = need.force_N / min(forces[f] for f in need.touching or forces)
+            cos = grasp_balance(grasp=grasp).thumb_opposition
+            seen.append((bool(ratio > 1.5), 1.0 if cos is None else cos))
             return SimpleNamespace(failure="ik_infeasible: (test) no arm motion")
 
         monkeypatch.setattr(pipeline, "run_grasp", rejecting_run_grasp)
-        config = JobConfig(max_candidates=8, rank_candidates=rank)
+        assert config.rank_hold_ratio == 1.5
         report = run_job(config=config, out_dir=tmp_path / f"rank{rank}")
         assert report.failure.startswith("no_grasp: ") and report.execution is None
         assert sum("(test) no arm motion" in r for r in report.rejected_candidates) == len(seen)
-        return [1.0 if c is None else c for c in seen]
+        return seen
 
-    in_order = executed_cosines(1)
-    ranked = executed_cosines(3)
+    in_order = executed_keys(1)
+    ranked = executed_keys(3)
     assert len(in_order) >= 3, "the can's first candidates should pass the checks"
     assert sorted(ranked) == sorted(in_order)  # the same grasps, another order
     assert ranked[0] == min(in_order[:3])

@@ -69,10 +69,11 @@ def holding_force(
 ) -> HoldingForce:
     """The least fingertip force with which ``grasp`` carries the object (module docstring).
 
-    ``mass_kg`` and ``p_OScm`` (the centre of mass in O) describe the object, ``friction`` its
-    Coulomb coefficient against the fingers (the smaller of the two surfaces' is what Drake
-    uses); ``gravity_O`` is gravity expressed in O (default: -9.81 m/s² along z_O, an object
-    standing upright)."""
+    ``mass_kg`` and ``p_OScm`` (the centre of mass in O) describe the object, ``friction`` the
+    Coulomb coefficient at the fingertips (the object's own errs on the firm side: Drake
+    combines it with the pads' as 2·μ₁·μ₂ / (μ₁ + μ₂), at least the object's value for pads of
+    higher friction); ``gravity_O`` is gravity expressed in O (default: -9.81 m/s² along z_O,
+    an object standing upright)."""
     if not (math.isfinite(mass_kg) and mass_kg > 0):
         raise ValueError(f"mass_kg must be a positive number, got {mass_kg}")
     if not (math.isfinite(friction) and friction > 0):
@@ -92,12 +93,8 @@ def holding_force(
         if p.shape != (3,) or not np.all(np.isfinite(p)):
             raise ValueError(f"the contact point of {f} is not a finite 3-vector: {p}")
 
-    prog = MathematicalProgram()
-    s = prog.NewContinuousVariables(1, "s")[0]
-    weight = mass_kg * g
-    force_sum = np.zeros(3, dtype=object)
-    torque_sum = np.zeros(3, dtype=object)
-    lambdas = {}
+    # the force and torque (about c) of one unit of each cone edge, contacts stacked
+    columns, ranges = [], {}
     for f in touching:
         n = -np.asarray(grasp.contact_normals[f], float)
         n /= np.linalg.norm(n)
@@ -106,28 +103,30 @@ def holding_force(
         t1 = np.cross(n, a)
         t1 /= np.linalg.norm(t1)
         t2 = np.cross(n, t1)
-        angles = 2 * np.pi * np.arange(cone_edges) / cone_edges
-        edges = [n + friction * (np.cos(q) * t1 + np.sin(q) * t2) for q in angles]
-        lam = prog.NewContinuousVariables(cone_edges, f"lambda_{f}")
-        prog.AddBoundingBoxConstraint(0.0, np.inf, lam)
-        # each edge has normal component 1, so the normal force is the sum of the weights
-        prog.AddLinearConstraint(np.sum(lam) - s <= 0.0)
-        force = sum(lam[j] * edges[j] for j in range(cone_edges))
         r = np.asarray(grasp.contact_points[f], float) - c
-        force_sum = force_sum + force
-        torque_sum = torque_sum + np.cross(r, force)
-        lambdas[f] = lam
-    for k in range(3):
-        prog.AddLinearEqualityConstraint(force_sum[k] == -weight[k])
-        prog.AddLinearEqualityConstraint(torque_sum[k] == 0.0)
-    prog.AddLinearCost(s)
+        ranges[f] = slice(len(columns), len(columns) + cone_edges)
+        for q in 2 * np.pi * np.arange(cone_edges) / cone_edges:
+            edge = n + friction * (np.cos(q) * t1 + np.sin(q) * t2)  # normal component 1
+            columns.append(np.concatenate([edge, np.cross(r, edge)]))
+    A = np.array(columns).T  # 6 x (contacts * edges)
+    prog = MathematicalProgram()
+    s = prog.NewContinuousVariables(1, "s")
+    lam = prog.NewContinuousVariables(A.shape[1], "lambda")
+    prog.AddBoundingBoxConstraint(0.0, np.inf, lam)
+    prog.AddLinearEqualityConstraint(A, np.concatenate([-mass_kg * g, np.zeros(3)]), lam)
+    for k in ranges.values():  # each contact's normal force (its weights' sum) <= s
+        row = np.zeros((1, A.shape[1] + 1))
+        row[0, k], row[0, -1] = 1.0, -1.0
+        prog.AddLinearConstraint(row, [-np.inf], [0.0], np.concatenate([lam, s]))
+    prog.AddLinearCost([1.0], 0.0, s)
     result = Solve(prog)
     if not result.is_success():
         return HoldingForce(force_N=math.inf, touching=touching)
+    weights = result.GetSolution(lam)
     return HoldingForce(
-        force_N=float(result.GetSolution(s)),
+        force_N=float(result.GetSolution(s)[0]),
         touching=touching,
-        normal_forces_N={f: float(np.sum(result.GetSolution(lam))) for f, lam in lambdas.items()},
+        normal_forces_N={f: float(np.sum(weights[k])) for f, k in ranges.items()},
     )
 
 
