@@ -32,6 +32,12 @@ def test_ray_hit_and_bounding_box(can):
     assert hi == pytest.approx([R, R, H], abs=1e-3)
 
 
+def test_mass_and_centre_of_mass_come_from_the_model(can):
+    # models/objects/can.sdf: 0.349 kg, centre of mass at half the can's height
+    assert can.mass_kg == pytest.approx(0.349)
+    assert can.p_OScm == pytest.approx([0.0, 0.0, 0.0505])
+
+
 def test_parts_restrict_the_queries():
     mug = ObjectGeometry(object_name="mug")
     lo_body, hi_body = mug.bounding_box(part="body")
@@ -47,6 +53,7 @@ def test_a_user_mesh(tmp_path):
     box = ObjectGeometry(object_mesh=path)
     assert box.nearest([0.1, 0.0, 0.0])[0] == pytest.approx(0.08, abs=1e-6)
     assert box.parts == {}
+    assert box.mass_kg is None and box.p_OScm is None  # a bare mesh has no inertial
 
 
 def test_bad_input_is_named(can, tmp_path):

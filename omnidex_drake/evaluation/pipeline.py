@@ -84,6 +84,10 @@ from omnidex_drake.station.scenario import HandConfig, ObjectConfig
 # as the camera sees it, at least 14 cm centre to centre (the catalogue's widest base, the
 # cracker box, is 16 x 6 cm), leaving the reach from the robot (−x) free.
 CLUTTER_OFFSETS_M = ((0.0, 0.15), (0.0, -0.15), (0.14, 0.1), (0.14, -0.1))
+# A re-centred grasp keeps its touching fingertips' contact points this close to the named
+# part (m): a 4 cm shift along the screwdriver moved the Shadow's index from the handle onto
+# the shaft (2026-12-22).
+_ON_PART_M = 0.005
 
 
 class JobInputError(ValueError):
@@ -165,8 +169,10 @@ class JobConfig:
     rank_hold_ratio: float = 1.5
     # A grasp needing more than ``rank_hold_ratio`` F_target is retargeted once more with the
     # human hand shifted sideways, by at most this far (m), to put the thumb-fingers axis over
-    # the centre of mass; the shifted grasp replaces it where it passes the checks and needs
-    # less force. 0 turns the shift off.
+    # the centre of mass; where the shifted grasp passes the checks, needs less force and keeps
+    # every touching fingertip on the named part, it is gathered too, ranked by its own force
+    # (the original stays for an IK rejection). Not for a target point or a demo, which pin
+    # where the hand goes. 0 turns the shift off.
     recentre_max_m: float = 0.04
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
@@ -412,6 +418,33 @@ def run_job(
         )
         return grasp, short, result
 
+    # the shift never takes the grasp from what the prompt pinned: a target point or a demo
+    # fixes where the hand goes, a named part keeps every touching fingertip on it
+    may_shift = config.recentre_max_m > 0 and target_O is None and request.demo_hand_O is None
+
+    def recentred(hand_O, grasp, need):
+        """(grasp, ratio, "shifted N mm") of ``hand_O`` shifted to put the thumb-fingers axis
+        over the centre of mass, or None where no shift applies or its grasp fails a check."""
+        e_O = recentring_shift(
+            grasp=grasp,
+            touching=need.touching,
+            p_OScm=geometry.p_OScm,
+            gravity_O=gravity_O,
+            max_shift_m=config.recentre_max_m,
+        )
+        if e_O is None:
+            return None
+        shifted, why, _ = checked(hand_O.transformed(RigidTransform(e_O), "object"))
+        if why:
+            return None
+        ratio, moved = hold_ratio(shifted)
+        if request.part is not None and any(
+            abs(geometry.nearest(shifted.contact_points[f], part=request.part)[0]) > _ON_PART_M
+            for f in moved.touching
+        ):
+            return None
+        return shifted, ratio, f"shifted {1000 * np.linalg.norm(e_O):.0f} mm"
+
     def execute_best():
         """Runs the best gathered grasp; None (and the next one is due) on an IK rejection."""
         ranked.sort(key=lambda r: r[:3])
@@ -480,39 +513,34 @@ def run_job(
                 rejected.append(f"{candidate.description}: {short}")
                 lap(f"retarget_{k}", f"rejected ({short})")
                 continue
-            description = candidate.description
             ratio, need = hold_ratio(grasp)
-            if ratio > config.rank_hold_ratio and config.recentre_max_m > 0:
-                e_O = recentring_shift(
-                    grasp=grasp,
-                    touching=need.touching,
-                    p_OScm=geometry.p_OScm,
-                    gravity_O=gravity_O,
-                    max_shift_m=config.recentre_max_m,
-                )
-                if e_O is not None:
-                    shifted, why, _ = checked(hand_O.transformed(RigidTransform(e_O), "object"))
-                    shifted_ratio = hold_ratio(shifted)[0] if not why else np.inf
-                    if shifted_ratio < ratio:
-                        grasp, ratio = shifted, shifted_ratio
-                        description += f", shifted {1000 * np.linalg.norm(e_O):.0f} mm"
+            options = [(grasp, ratio, candidate.description)]
+            if ratio > config.rank_hold_ratio and may_shift:
+                shifted = recentred(hand_O, grasp, need)
+                if shifted is not None and shifted[1] < ratio:
+                    # the shifted grasp first, the original kept for an IK rejection
+                    options.insert(
+                        0, (shifted[0], shifted[1], f"{candidate.description}, {shifted[2]}")
+                    )
             lap(
                 f"retarget_{k}",
-                f"{result.solver}, {1000 * result.solve_time_s:.0f} ms, "
-                f"holds with {ratio:.2f} F_target",
+                f"{result.solver}, {1000 * result.solve_time_s:.0f} ms, holds with "
+                + " / ".join(f"{r:.2f}" for _, r, _ in options)
+                + " F_target",
             )
-            cos = grasp_balance(grasp=grasp).thumb_opposition
-            ranked.append(
-                (
-                    bool(ratio > config.rank_hold_ratio),
-                    1.0 if cos is None else cos,
-                    k,
-                    description,
-                    grasp,
-                    generated_error,
+            for grasp, ratio, description in options:
+                cos = grasp_balance(grasp=grasp).thumb_opposition
+                ranked.append(
+                    (
+                        bool(ratio > config.rank_hold_ratio),
+                        1.0 if cos is None else cos,
+                        k,
+                        description,
+                        grasp,
+                        generated_error,
+                    )
                 )
-            )
-            if len(ranked) < config.rank_candidates:
+            if len({r[2] for r in ranked}) < config.rank_candidates:
                 continue
             executed = execute_best()
             if executed is not None:
