@@ -163,16 +163,16 @@ class JobConfig:
     # Ranking by the weight the grip can carry (retarget.grasp_wrench): a gathered grasp whose
     # fingertips need more than this multiple of F_target to hold the object against gravity
     # (frictional point contacts, the object's friction) runs after every grasp that needs
-    # less; 0 turns the ranking off. Of the 56 full-method grasps the six-task evaluation
-    # executed on 2026-12-22, 15 of the 19 needing at most 1.5 F_target held the object (two
-    # of the four failures never touched it), against 9 of the 37 needing more.
+    # less; 0 turns the ranking off. Of the 55 full-method grasps the six-task evaluation
+    # executed on 2026-12-22 (ac37a87), 9 of the 14 needing at most 1.5 F_target held the
+    # object (two of the five failures never touched it), against 14 of the 41 needing more.
     rank_hold_ratio: float = 1.5
     # A grasp needing more than ``rank_hold_ratio`` F_target is retargeted once more with the
     # human hand shifted sideways, by at most this far (m), to put the thumb-fingers axis over
     # the centre of mass; where the shifted grasp passes the checks, needs less force and keeps
-    # every touching fingertip on the named part, it is gathered too, ranked by its own force
-    # (the original stays for an IK rejection). Not for a target point or a demo, which pin
-    # where the hand goes. 0 turns the shift off.
+    # every touching fingertip on the named part, it takes the original's place in the
+    # ranking (the original runs where IK rejects the shifted one). Not for a target point or
+    # a demo, which pin where the hand goes. 0 turns the shift off.
     recentre_max_m: float = 0.04
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
@@ -381,7 +381,7 @@ def run_job(
     rejected: list[str] = []
     outcome, chosen, generated_error = None, "", [0.0, 0.0]
     # grasps that passed the checks, waiting to be executed best first (rank_candidates)
-    ranked: list[tuple[bool, float, int, str, object, list[float]]] = []
+    ranked: list[tuple[bool, float, int, list[tuple[object, str]], list[float]]] = []
     executed = None
     run_config = execution_config(config, fragile=request.fragile)
     gravity_O = X_WO_planned.rotation().inverse().multiply(np.array([0.0, 0.0, -9.81]))
@@ -446,26 +446,29 @@ def run_job(
         return shifted, ratio, f"shifted {1000 * np.linalg.norm(e_O):.0f} mm"
 
     def execute_best():
-        """Runs the best gathered grasp; None (and the next one is due) on an IK rejection."""
+        """Runs the best gathered grasp (its re-centred version first, the original on an IK
+        rejection of it); None (and the next one is due) when IK rejects them all."""
         ranked.sort(key=lambda r: r[:3])
-        _, _, k, description, grasp, error = ranked.pop(0)
-        result = run_grasp(
-            scenario=scene,
-            grasp=grasp,
-            config=run_config,
-            out_dir=out,
-            meshcat=meshcat,
-            progress=progress,
-            X_WO_planned=X_WO_planned,
-        )
-        if result.failure.startswith("ik_infeasible"):
-            rejected.append(f"{description}: {result.failure}")
-            lap(f"execute_{k}", "no arm motion reaches it")
-            return None
-        if out is not None:
-            grasp.save(out / "robot_grasp.json")
-        lap("execute", result.summary_lines()[0] if result.summary_lines() else "")
-        return result, description, error
+        _, _, k, options, error = ranked.pop(0)
+        for grasp, description in options:
+            result = run_grasp(
+                scenario=scene,
+                grasp=grasp,
+                config=run_config,
+                out_dir=out,
+                meshcat=meshcat,
+                progress=progress,
+                X_WO_planned=X_WO_planned,
+            )
+            if result.failure.startswith("ik_infeasible"):
+                rejected.append(f"{description}: {result.failure}")
+                lap(f"execute_{k}", "no arm motion reaches it")
+                continue
+            if out is not None:
+                grasp.save(out / "robot_grasp.json")
+            lap("execute", result.summary_lines()[0] if result.summary_lines() else "")
+            return result, description, error
+        return None
 
     candidates = source.candidates(
         X_CO=X_CO_true,  # the offline "generator" copies the real scene into its image
@@ -514,33 +517,30 @@ def run_job(
                 lap(f"retarget_{k}", f"rejected ({short})")
                 continue
             ratio, need = hold_ratio(grasp)
-            options = [(grasp, ratio, candidate.description)]
+            options = [(grasp, candidate.description)]
+            shifted = None
             if ratio > config.rank_hold_ratio and may_shift:
                 shifted = recentred(hand_O, grasp, need)
-                if shifted is not None and shifted[1] < ratio:
-                    # the shifted grasp first, the original kept for an IK rejection
-                    options.insert(
-                        0, (shifted[0], shifted[1], f"{candidate.description}, {shifted[2]}")
-                    )
+            if shifted is not None and shifted[1] < ratio:
+                # ranked as the shifted grasp, the original kept for an IK rejection of it
+                options.insert(0, (shifted[0], f"{candidate.description}, {shifted[2]}"))
+                grasp, ratio = shifted[0], shifted[1]
             lap(
                 f"retarget_{k}",
-                f"{result.solver}, {1000 * result.solve_time_s:.0f} ms, holds with "
-                + " / ".join(f"{r:.2f}" for _, r, _ in options)
-                + " F_target",
+                f"{result.solver}, {1000 * result.solve_time_s:.0f} ms, "
+                f"holds with {ratio:.2f} F_target{', shifted' if len(options) > 1 else ''}",
             )
-            for grasp, ratio, description in options:
-                cos = grasp_balance(grasp=grasp).thumb_opposition
-                ranked.append(
-                    (
-                        bool(ratio > config.rank_hold_ratio),
-                        1.0 if cos is None else cos,
-                        k,
-                        description,
-                        grasp,
-                        generated_error,
-                    )
+            cos = grasp_balance(grasp=grasp).thumb_opposition
+            ranked.append(
+                (
+                    bool(ratio > config.rank_hold_ratio),
+                    1.0 if cos is None else cos,
+                    k,
+                    options,
+                    generated_error,
                 )
-            if len({r[2] for r in ranked}) < config.rank_candidates:
+            )
+            if len(ranked) < config.rank_candidates:
                 continue
             executed = execute_best()
             if executed is not None:
