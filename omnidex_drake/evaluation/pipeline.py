@@ -84,9 +84,10 @@ from omnidex_drake.station.scenario import HandConfig, ObjectConfig
 # as the camera sees it, at least 14 cm centre to centre (the catalogue's widest base, the
 # cracker box, is 16 x 6 cm), leaving the reach from the robot (−x) free.
 CLUTTER_OFFSETS_M = ((0.0, 0.15), (0.0, -0.15), (0.14, 0.1), (0.14, -0.1))
-# A re-centred grasp keeps its touching fingertips' contact points this close to the named
-# part (m): a 4 cm shift along the screwdriver moved the Shadow's index from the handle onto
-# the shaft (2026-12-22).
+# A touching fingertip whose contact point lies farther than this from the named part (m) is
+# off it; a re-centred grasp may not have more such fingertips than the original (a 4 cm
+# shift along the screwdriver moved the Shadow's index from the handle onto the shaft,
+# 2026-12-22).
 _ON_PART_M = 0.005
 
 
@@ -169,8 +170,8 @@ class JobConfig:
     rank_hold_ratio: float = 1.5
     # A grasp needing more than ``rank_hold_ratio`` F_target is retargeted once more with the
     # human hand shifted sideways, by at most this far (m), to put the thumb-fingers axis over
-    # the centre of mass; where the shifted grasp passes the checks, needs less force and keeps
-    # every touching fingertip on the named part, it takes the original's place in the
+    # the centre of mass; where the shifted grasp passes the checks, needs less force and has
+    # no more touching fingertips off the named part, it takes the original's place in the
     # ranking (the original runs where IK rejects the shifted one). Not for a target point or
     # a demo, which pin where the hand goes. 0 turns the shift off.
     recentre_max_m: float = 0.04
@@ -419,8 +420,15 @@ def run_job(
         return grasp, short, result
 
     # the shift never takes the grasp from what the prompt pinned: a target point or a demo
-    # fixes where the hand goes, a named part keeps every touching fingertip on it
+    # fixes where the hand goes, and no more touching fingertips leave a named part
     may_shift = config.recentre_max_m > 0 and target_O is None and request.demo_hand_O is None
+
+    def off_part(grasp, touching) -> int:
+        """How many of the touching fingertips' contact points lie off the named part."""
+        return sum(
+            abs(geometry.nearest(grasp.contact_points[f], part=request.part)[0]) > _ON_PART_M
+            for f in touching
+        )
 
     def recentred(hand_O, grasp, need):
         """(grasp, ratio, "shifted N mm") of ``hand_O`` shifted to put the thumb-fingers axis
@@ -438,9 +446,8 @@ def run_job(
         if why:
             return None
         ratio, moved = hold_ratio(shifted)
-        if request.part is not None and any(
-            abs(geometry.nearest(shifted.contact_points[f], part=request.part)[0]) > _ON_PART_M
-            for f in moved.touching
+        if request.part is not None and off_part(shifted, moved.touching) > off_part(
+            grasp, need.touching
         ):
             return None
         return shifted, ratio, f"shifted {1000 * np.linalg.norm(e_O):.0f} mm"
