@@ -84,11 +84,12 @@ from omnidex_drake.station.scenario import HandConfig, ObjectConfig
 # as the camera sees it, at least 14 cm centre to centre (the catalogue's widest base, the
 # cracker box, is 16 x 6 cm), leaving the reach from the robot (−x) free.
 CLUTTER_OFFSETS_M = ((0.0, 0.15), (0.0, -0.15), (0.14, 0.1), (0.14, -0.1))
-# A touching fingertip whose contact point lies farther than this from the named part (m) is
-# off it; a re-centred grasp may not have more such fingertips than the original (a 4 cm
-# shift along the screwdriver moved the Shadow's index from the handle onto the shaft,
-# 2026-12-22).
-_ON_PART_M = 0.005
+# A touching fingertip whose contact point lies farther than this from the named part (m),
+# about a fingertip pad's width, is off it; a re-centred grasp may not have more such
+# fingertips than the original. 2026-12-22: a 4 cm shift along the screwdriver moved the
+# Shadow's index from the handle onto the shaft, 61 mm from the handle; the Inspire's cap
+# grasp, shifted 4 mm, holds the bottle with three fingertips 7-13 mm below the cap.
+_ON_PART_M = 0.015
 
 
 class JobInputError(ValueError):
