@@ -104,10 +104,10 @@ def test_ranked_candidates_run_those_that_carry_the_object_then_the_best_opposed
     tmp_path, monkeypatch
 ):
     """``rank_candidates``: of the checked grasps gathered, those whose fingertips carry the
-    object with at most ``rank_hold_ratio`` F_target run first, each group the one whose
-    thumb pushes most squarely against the fingers first; 1 keeps the source's order. The
-    arm's plan is replaced by an IK rejection so that every checked grasp is executed in
-    turn."""
+    object with at most ``rank_hold_ratio`` F_target (1.5 here; off by default) run first,
+    each group the one whose thumb pushes most squarely against the fingers first; 1 keeps
+    the source's order. The arm's plan is replaced by an IK rejection so that every checked
+    grasp is executed in turn."""
     from types import SimpleNamespace
 
     from omnidex_drake.evaluation import pipeline
@@ -125,7 +125,9 @@ def test_ranked_candidates_run_those_that_carry_the_object_then_the_best_opposed
 
     def executed_keys(rank: int) -> list[tuple[bool, float]]:
         seen = []
-        config = JobConfig(max_candidates=8, rank_candidates=rank)
+        config = JobConfig(
+            max_candidates=8, rank_candidates=rank, rank_hold_ratio=1.5, recentre_max_m=0.04
+        )
 
         def rejecting_run_grasp(*, grasp, config: object, **_):
             need = needs[id(grasp)]
@@ -136,7 +138,6 @@ def test_ranked_candidates_run_those_that_carry_the_object_then_the_best_opposed
             return SimpleNamespace(failure="ik_infeasible: (test) no arm motion")
 
         monkeypatch.setattr(pipeline, "run_grasp", rejecting_run_grasp)
-        assert config.rank_hold_ratio == 1.5
         report = run_job(config=config, out_dir=tmp_path / f"rank{rank}")
         assert report.failure.startswith("no_grasp: ") and report.execution is None
         assert sum("(test) no arm motion" in r for r in report.rejected_candidates) == len(seen)

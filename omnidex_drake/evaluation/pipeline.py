@@ -162,20 +162,22 @@ class JobConfig:
     # evaluation's full method held 20 of 72 against 19 at 1 (2026-12-21: the Leap's paper
     # cup gained, nothing lost).
     rank_candidates: int = 3
-    # Ranking by the weight the grip can carry (retarget.grasp_wrench): a gathered grasp whose
-    # fingertips need more than this multiple of F_target to hold the object against gravity
-    # (frictional point contacts, the object's friction) runs after every grasp that needs
-    # less; 0 turns the ranking off. Of the 55 full-method grasps the six-task evaluation
+    # Ranking by the weight the grip can carry (retarget.grasp_wrench), off by default (0): a
+    # gathered grasp whose fingertips need more than this multiple of F_target to hold the
+    # object against gravity (frictional point contacts, the object's friction) runs after
+    # every grasp that needs less. Of the 55 full-method grasps the six-task evaluation
     # executed on 2026-12-22 (ac37a87), 9 of the 14 needing at most 1.5 F_target held the
-    # object (two of the five failures never touched it), against 14 of the 41 needing more.
-    rank_hold_ratio: float = 1.5
+    # object (two of the five failures never touched it), against 14 of the 41 needing more;
+    # yet with 1.5 and the shift below (4 cm) the full method held 24 of 72, as without them
+    # (the Inspire's cap gained, its bottle next to the can lost; diagrams/eval_history.md).
+    rank_hold_ratio: float = 0.0
     # A grasp needing more than ``rank_hold_ratio`` F_target is retargeted once more with the
-    # human hand shifted sideways, by at most this far (m), to put the thumb-fingers axis over
-    # the centre of mass; where the shifted grasp passes the checks, needs less force and has
-    # no more touching fingertips off the named part, it takes the original's place in the
-    # ranking (the original runs where IK rejects the shifted one). Not for a target point or
-    # a demo, which pin where the hand goes. 0 turns the shift off.
-    recentre_max_m: float = 0.04
+    # human hand shifted sideways, by at most this far (m; 0: off, the default), to put the
+    # thumb-fingers axis over the centre of mass; where the shifted grasp passes the checks,
+    # needs less force and has no more touching fingertips off the named part, it takes the
+    # original's place in the ranking (the original runs where IK rejects the shifted one).
+    # Not for a target point or a demo, which pin where the hand goes.
+    recentre_max_m: float = 0.0
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
     # The execution (planning, controller, sequencer, target force).
@@ -533,10 +535,11 @@ def run_job(
                 # ranked as the shifted grasp, the original kept for an IK rejection of it
                 options.insert(0, (shifted[0], f"{candidate.description}, {shifted[2]}"))
                 grasp, ratio = shifted[0], shifted[1]
+            holds = "" if need is None else f", holds with {ratio:.2f} F_target"
             lap(
                 f"retarget_{k}",
-                f"{result.solver}, {1000 * result.solve_time_s:.0f} ms, "
-                f"holds with {ratio:.2f} F_target{', shifted' if len(options) > 1 else ''}",
+                f"{result.solver}, {1000 * result.solve_time_s:.0f} ms{holds}"
+                f"{', shifted' if len(options) > 1 else ''}",
             )
             cos = grasp_balance(grasp=grasp).thumb_opposition
             ranked.append(
