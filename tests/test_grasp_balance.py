@@ -3,36 +3,12 @@
 import numpy as np
 import pytest
 
-from omnidex_drake.retarget import GraspBalance, PoseDiagnostics, RobotGrasp, grasp_balance
+from omnidex_drake.retarget import GraspBalance, grasp_balance
+from tests.grasp_fixtures import fingertip_grasp
 
 
 def _grasp(normals: dict[str, list[float]], gaps_mm: dict[str, float] | None = None):
-    gaps_mm = gaps_mm or {f: 5.0 for f in normals}
-    diagnostics = PoseDiagnostics(
-        solver="SQP",
-        status="converged",
-        success=True,
-        solve_time_ms=1.0,
-        fingertip_error_mm={f: 0.0 for f in normals},
-        min_distance_mm=0.0,
-        fingertip_surface_distance_mm=gaps_mm,
-    )
-    return RobotGrasp(
-        hand="inspire",
-        object="can",
-        joint_names=[],
-        actuator_names=[],
-        X_OH=np.eye(4).tolist(),
-        q_pre=[],
-        q_grasp=[],
-        q_squeeze=[],
-        actuators_pre=[],
-        actuators_grasp=[],
-        actuators_squeeze=[],
-        contact_points={f: [0.0, 0.0, 0.05] for f in normals},
-        contact_normals=normals,
-        diagnostics={"grasp": diagnostics},
-    )
+    return fingertip_grasp(normals=normals, gaps_mm=gaps_mm)
 
 
 def test_a_pinch_across_the_object_is_balanced():

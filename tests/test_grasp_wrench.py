@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from omnidex_drake.retarget import PoseDiagnostics, RobotGrasp
 from omnidex_drake.retarget.grasp_wrench import HoldingForce, holding_force, recentring_shift
+from tests.grasp_fixtures import fingertip_grasp
 
 # A 6 cm thick box face-on to the thumb (+y face) and the fingers (-y face), its centre of mass
 # 10 cm up.
@@ -16,30 +16,11 @@ MASS, MU, G = 0.4, 0.5, 9.81
 
 def _grasp(contacts: dict[str, tuple[list[float], list[float]]], gap_mm: float = 3.0):
     """A grasp with these (point, outward normal) fingertip contacts, all touching."""
-    diagnostics = PoseDiagnostics(
-        solver="SQP",
-        status="converged",
-        success=True,
-        solve_time_ms=1.0,
-        fingertip_error_mm={f: 0.0 for f in contacts},
-        min_distance_mm=0.0,
-        fingertip_surface_distance_mm={f: gap_mm for f in contacts},
-    )
-    return RobotGrasp(
-        hand="inspire",
-        object="cracker_box",
-        joint_names=[],
-        actuator_names=[],
-        X_OH=np.eye(4).tolist(),
-        q_pre=[],
-        q_grasp=[],
-        q_squeeze=[],
-        actuators_pre=[],
-        actuators_grasp=[],
-        actuators_squeeze=[],
-        contact_points={f: p for f, (p, _) in contacts.items()},
-        contact_normals={f: n for f, (_, n) in contacts.items()},
-        diagnostics={"grasp": diagnostics},
+    return fingertip_grasp(
+        normals={f: n for f, (_, n) in contacts.items()},
+        points={f: p for f, (p, _) in contacts.items()},
+        gaps_mm={f: gap_mm for f in contacts},
+        object_name="cracker_box",
     )
 
 

@@ -75,7 +75,12 @@ from omnidex_drake.perception.object_pose import estimate_object_pose, pose_erro
 from omnidex_drake.perception.silhouette_pose import SilhouetteRenderer, estimate_pose_from_mask
 from omnidex_drake.planning import PlanningPlant
 from omnidex_drake.retarget import GraspRetargeter, grasp_balance, grasp_poses
-from omnidex_drake.retarget.grasp_wrench import HoldingForce, holding_force, recentring_shift
+from omnidex_drake.retarget.grasp_wrench import (
+    GRAVITY_W,
+    HoldingForce,
+    holding_force,
+    recentring_shift,
+)
 from omnidex_drake.station import Scenario
 from omnidex_drake.station.observation import Observation, observe
 from omnidex_drake.station.scenario import HandConfig, ObjectConfig
@@ -388,7 +393,7 @@ def run_job(
     ranked: list[tuple[bool, float, int, list[tuple[object, str]], list[float]]] = []
     executed = None
     run_config = execution_config(config, fragile=request.fragile)
-    gravity_O = X_WO_planned.rotation().inverse().multiply(np.array([0.0, 0.0, -9.81]))
+    gravity_O = X_WO_planned.rotation().inverse().multiply(GRAVITY_W)
 
     def hold_ratio(grasp) -> tuple[float, HoldingForce | None]:
         """The force the grasp needs to carry the object, in units of its smallest F_target

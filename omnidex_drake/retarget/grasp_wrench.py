@@ -34,8 +34,8 @@ from pydrake.solvers import MathematicalProgram, Solve
 from omnidex_drake.retarget.grasp_balance import grasp_balance
 from omnidex_drake.retarget.robot_grasp import RobotGrasp
 
-# Standard gravity (m/s²).
-_G = 9.81
+# Gravity in the world frame (m/s²): MultibodyPlant's default, which the station keeps.
+GRAVITY_W = np.array([0.0, 0.0, -9.81])
 
 
 @dc.dataclass(kw_only=True)
@@ -81,7 +81,7 @@ def holding_force(
     if cone_edges < 3:
         raise ValueError(f"cone_edges must be at least 3, got {cone_edges}")
     c = np.asarray(p_OScm, float)
-    g = np.array([0.0, 0.0, -_G]) if gravity_O is None else np.asarray(gravity_O, float)
+    g = GRAVITY_W if gravity_O is None else np.asarray(gravity_O, float)
     for name, v in (("p_OScm", c), ("gravity_O", g)):
         if v.shape != (3,) or not np.all(np.isfinite(v)):
             raise ValueError(f"{name} must be a finite 3-vector, got {v}")
