@@ -2,9 +2,14 @@
 
 import numpy as np
 import pytest
+from pydrake.math import RotationMatrix
 
-from omnidex_drake.generation.grasp_proposer import HumanGraspProposer, ProposerConfig
-from omnidex_drake.human import TIP_KEYPOINTS
+from omnidex_drake.generation.grasp_proposer import (
+    HumanGraspProposer,
+    ProposerConfig,
+    _sample_finger,
+)
+from omnidex_drake.human import FINGER_KEYPOINTS, TIP_KEYPOINTS
 from omnidex_drake.objects.geometry import ObjectGeometry
 
 
@@ -122,9 +127,9 @@ def test_a_touching_thumb_pushes_against_the_fingers(name, approach, up):
 
 
 def test_a_fingertip_grasp_takes_a_cap_the_palm_cannot_wrap():
-    """The bottle's cap from 45°: the power grasp leaves the thumb and two fingers off it; the
-    fingertip grasp (the default: palm 2 cm off) puts the thumb on it with more fingers,
-    farther back. Where the power grasp touches with every finger (the can), nothing changes."""
+    """The bottle's cap from 45°: the power grasp leaves fingers off it; the fingertip grasp
+    (the default: palm 2 cm off) puts more of them on it, farther back. Where the power grasp
+    touches with every finger (the can), nothing changes."""
     bottle = ObjectGeometry(object_name="bottle")
     reach = dict(approach_O=(0.0, 0.7071, -0.7071), up_O=(0.0, 0.0, 1.0), part="cap")
     power = HumanGraspProposer(geometry=bottle, config=ProposerConfig(fingertip_gap=0.0)).propose(
@@ -132,7 +137,6 @@ def test_a_fingertip_grasp_takes_a_cap_the_palm_cannot_wrap():
     )
     tips = HumanGraspProposer(geometry=bottle).propose(**reach)  # the default: 2 cm
     assert not all(power.touching.values())
-    assert tips.touching["thumb"] and not power.touching["thumb"]
     assert sum(tips.touching.values()) > sum(power.touching.values())
     wrist = [bottle.signed_distances(p.hand.keypoints[[0]])[0] for p in (power, tips)]
     assert wrist[1] > wrist[0] + 0.005  # the palm held back
@@ -146,3 +150,44 @@ def test_a_fingertip_grasp_takes_a_cap_the_palm_cannot_wrap():
     np.testing.assert_array_equal(same.hand.keypoints, plain.hand.keypoints)
     with pytest.raises(ValueError, match="fingertip_gap must be >= 0"):
         HumanGraspProposer(geometry=can, config=ProposerConfig(fingertip_gap=-0.01)).propose(**side)
+
+
+def test_fingers_close_onto_the_whole_object_and_touch_only_on_the_named_part():
+    """A mug's handle from 45° above the handle's outer side, turned 50°: every finger stops
+    on whatever part it meets first (none passes through the body to reach the handle, as
+    a thumb 31 mm inside the body once did), and a finger counts as touching only on the
+    handle."""
+    mug = ObjectGeometry(object_name="mug")
+    cfg = ProposerConfig(hand_scale=0.9)
+    t, y = np.radians(45.0), np.radians(50.0)
+    d_W = np.array([np.cos(t) * np.cos(y), np.cos(t) * np.sin(y), -np.sin(t)])
+    R_OW = RotationMatrix.MakeZRotation(np.radians(90.0))  # the mug turned −90° in W
+    p = HumanGraspProposer(geometry=mug, config=cfg).propose(
+        approach_O=R_OW.multiply(d_W), up_O=(0.0, 0.0, 1.0), part="handle"
+    )
+    k = p.hand.keypoints
+    for finger, chain in FINGER_KEYPOINTS.items():
+        skin = mug.signed_distances(_sample_finger(k[list(chain)[1:]])) - cfg.finger_radius * 0.9
+        assert skin.min() > -cfg.touch_tolerance - 1e-3, (finger, skin.min())
+        on_handle = mug.signed_distances(k[[chain[-1]]], part="handle")[0] - 0.9 * cfg.finger_radius
+        if p.touching[finger]:
+            assert on_handle <= cfg.touch_tolerance + 0.006, (finger, on_handle)
+    assert sum(p.touching.values()) >= 2
+
+
+def test_a_fingertip_grasp_steps_back_until_the_fingers_reach_a_small_part():
+    """The bottle's cap from straight above: with the palm 2 cm off the long fingers reach past
+    the cap onto the shoulder; the second try at 4 cm (the default fingertip_steps, 2) puts
+    fingers on it."""
+    bottle = ObjectGeometry(object_name="bottle")
+    reach = dict(approach_O=(0.0, 0.0, -1.0), up_O=(0.0, 1.0, 0.0), part="cap")
+    once = HumanGraspProposer(geometry=bottle, config=ProposerConfig(fingertip_steps=1)).propose(
+        **reach
+    )
+    twice = HumanGraspProposer(geometry=bottle).propose(**reach)
+    assert ProposerConfig().fingertip_steps == 2
+    assert sum(twice.touching.values()) > sum(once.touching.values())
+    wrist = [bottle.signed_distances(p.hand.keypoints[[0]])[0] for p in (once, twice)]
+    assert wrist[1] > wrist[0] + 0.01  # the palm farther off
+    with pytest.raises(ValueError, match="fingertip_steps must be >= 1"):
+        HumanGraspProposer(geometry=bottle, config=ProposerConfig(fingertip_steps=0))

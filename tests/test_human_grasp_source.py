@@ -132,3 +132,23 @@ def test_a_part_on_top_is_approached_from_above_first():
         geometry=bottle.geometry, config=SourceConfig(above_facing_min=1.5)
     )
     assert first(never, part="cap").startswith("tilt 45°")
+
+
+def test_an_approach_through_a_handles_opening_heads_for_the_handle_itself():
+    """The mug turned so that its handle faces sideways: the straight reach passes through the
+    handle's opening (its bounding-box centre lies in it), so the palm heads for the grip
+    bar instead of calling the approach blocked."""
+    geometry = ObjectGeometry(object_name="mug")
+    source = OfflineHumanGraspSource(geometry=geometry, hand_scale=0.9)
+    X_CO_side = RigidTransform(RollPitchYaw(0.0, 0.0, np.radians(-90.0)), [0.58, 0.0, 0.0])
+    target, _ = source._target(part="handle", target_O=None)
+    d_O = X_CO_side.rotation().inverse().multiply([1.0, 0.0, 0.0])  # the straight reach
+    assert source._misses(target=target, d_O=d_O, part="handle")  # through the opening
+    aim = source._inner_aim(target=target, part="handle")
+    assert geometry.signed_distances(aim[None, :], part="handle")[0] < 0.0  # in the grip bar
+    assert not source._blocked(target=aim, d_O=d_O, part="handle")
+    first = next(iter(source.candidates(X_CO=X_CO_side, X_WC=X_WC, p_WR=P_WR, part="handle")))
+    assert first.description == "tilt 45°, yaw +0°"  # the straight reach, no longer blocked
+    n_O = first.proposal.hand.X_FM.rotation().col(2)
+    palm = _palm_centre(first.proposal.hand)
+    assert geometry.ray_hit(palm, n_O, part="handle", max_length=0.15) is not None

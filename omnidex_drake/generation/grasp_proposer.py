@@ -9,11 +9,17 @@ surface. The thumb takes, of the oppositions and curls that put it on the surfac
 against the fingers, the one that opposes them most squarely, its tip nearest the index tip's
 antipode across the object; where none opposes them, it stays off the surface. Of the hand's
 rolls about the approach axis, the one with the most fingers touching and the fingertips
-nearest the surface is kept. Where that leaves a finger off the surface and
-``ProposerConfig.fingertip_gap`` is set (2 cm by default), a fingertip grasp (the palm held
-that far off, so that the fingers meet the surface with their tips) competes with it. The
-result is a ``HumanHand`` in the object frame O (21 keypoints, metres), with per-finger
-contact flags.
+nearest the surface is kept. The palm heads for the named part (the whole object when none is
+named), but the fingers and the thumb close onto the whole object: a finger stops on whatever
+part it meets first (a mug's body behind its handle) and never passes through one part to reach
+another; the roll's score counts the fingertips' distances to the named part. Where that
+leaves a finger off the surface and ``ProposerConfig.fingertip_gap`` is set (2 cm by default),
+a fingertip grasp (the palm held that far off, so that the fingers meet the surface with their
+tips) competes with it, tried again twice as far off while it still leaves a finger off the part
+(``fingertip_steps``, 2: long fingers reach past a cap seen from above). Where no thumb pose
+touches the part pushing against the fingers, the thumb is held off the object where it comes
+nearest the index tip's antipode (never curled into it). The result is a ``HumanHand`` in the
+object frame O (21 keypoints, metres), with per-finger contact flags.
 
 Frames: O the object, M the human wrist frame (``human.keypoints``: +x toward the middle
 finger, +z out of the palm, right hand: thumb toward −y).
@@ -54,6 +60,10 @@ class ProposerConfig:
     # it turned 3 failures into successes and 1 success into a drop (22 against 20;
     # diagrams/eval_history.md, "fingertip grasps on").
     fingertip_gap: float = 0.02
+    # While the fingertip grasp still leaves a finger off the part, it is tried again with the
+    # palm farther off, at 2, 3, … times fingertip_gap up to this many times (1: once): long
+    # fingers reach past a small part (a cap seen from above) onto what lies below it.
+    fingertip_steps: int = 2
     # Half-thickness of the palm and of a finger around its keypoints (the keypoints are joint
     # centres), m; anthropometric, adult hand.
     palm_half_thickness: float = 0.012
@@ -109,6 +119,8 @@ class HumanGraspProposer:
         self.config = config or ProposerConfig()
         if not self.config.fingertip_gap >= 0.0:
             raise ValueError(f"fingertip_gap must be >= 0, got {self.config.fingertip_gap}")
+        if not self.config.fingertip_steps >= 1:
+            raise ValueError(f"fingertip_steps must be >= 1, got {self.config.fingertip_steps}")
         self._skeleton = DEFAULT_SKELETON.scaled(self.config.hand_scale)
 
     def _hand(self, curl: dict[str, float], abduction: float) -> HumanHand:
@@ -122,10 +134,10 @@ class HumanGraspProposer:
         return keypoints_from_angles(angles, skeleton=self._skeleton)
 
     def _finger_clearance(
-        self, k_O: np.ndarray, finger: str, part: str | None, *, first: int = 0
+        self, k_O: np.ndarray, finger: str, part: str | None = None, *, first: int = 0
     ) -> float:
         """Smallest surface distance of the finger's skin from its keypoint ``first`` (0: the
-        MCP, or the thumb's CMC) to the tip."""
+        MCP, or the thumb's CMC) to the tip, to ``part`` (None: the whole object)."""
         samples = _sample_finger(k_O[list(FINGER_KEYPOINTS[finger])[first:]])
         d = self.geometry.signed_distances(samples, part=part)
         return float(d.min() - self.config.finger_radius * self.config.hand_scale)
@@ -161,8 +173,11 @@ class HumanGraspProposer:
                 f"the approach toward {target} along {d} misses the {part or 'object'}"
             )
         best = self._best_roll(d=d, up=up, hit=hit, part=part, gap=self.config.palm_gap)
-        if self.config.fingertip_gap > 0.0 and (best is None or not all(best[1][3].values())):
-            tips = self._best_roll(d=d, up=up, hit=hit, part=part, gap=self.config.fingertip_gap)
+        for step in range(1, self.config.fingertip_steps + 1):
+            if self.config.fingertip_gap <= 0.0 or (best is not None and all(best[1][3].values())):
+                break
+            gap = step * self.config.fingertip_gap
+            tips = self._best_roll(d=d, up=up, hit=hit, part=part, gap=gap)
             if tips is not None and (best is None or tips[0] > best[0]):
                 best = tips
         if best is None:
@@ -216,8 +231,9 @@ class HumanGraspProposer:
     def _close(
         self, *, d: np.ndarray, up: np.ndarray, hit: np.ndarray, part: str | None, gap: float
     ):
-        """Places the palm ``gap`` from the surface (thumb toward ``up``) and closes the
-        fingers onto it: (keypoints in O, X_OM, curl, touching)."""
+        """Places the palm ``gap`` from the surface point ``hit`` (thumb toward ``up``) and
+        closes the fingers onto the object: (keypoints in O, X_OM, curl, touching), a finger
+        touching where it stops on ``part`` (None: anywhere on the object)."""
         # wrist frame: z_M = approach (palm toward the object), thumb (−y_M) toward up
         y_M = -up
         x_M = np.cross(y_M, d)
@@ -234,20 +250,23 @@ class HumanGraspProposer:
         steps = np.linspace(0.0, 1.0, self.config.curl_steps + 1)
         curl = {f: 1.0 for f in ("thumb", *LONG_FINGERS)}
         touching = {f: False for f in curl}
+        tol = self.config.touch_tolerance
         for f in LONG_FINGERS:
             for n, s in enumerate(steps):
                 trial = {**{g: 0.0 for g in curl}, f: s}
-                if self._finger_clearance(in_O(self._hand(trial, 0.0)), f, part) <= 0.0:
+                k = in_O(self._hand(trial, 0.0))
+                if self._finger_clearance(k, f) <= 0.0:  # it meets the object, any part
                     if n == 0:  # the straight finger is already inside: the palm is misplaced
                         return None
-                    curl[f], touching[f] = float(s), True
+                    curl[f] = float(s)
+                    touching[f] = self._finger_clearance(k, f, part) <= tol
                     break
-        # the thumb: of the (opposition, curl) pairs that put its distal phalanx on the surface,
-        # the one that pushes most squarely against the fingers (its tip's inward surface
-        # normal against the resultant of theirs), then whose tip lands nearest the index tip's
-        # antipode across the approach axis (where a pinch of the object would put it). A thumb
-        # that cannot push against the fingers at all stays off the surface: a thumb beside
-        # the fingers squeezes nothing.
+        # the thumb: of the (opposition, curl) pairs that put its distal phalanx on the part
+        # (and no bit of it into any part), the one that pushes most squarely against the
+        # fingers (its tip's inward surface normal against the resultant of theirs), then whose
+        # tip lands nearest the index tip's antipode across the approach axis (where a pinch of
+        # the object would put it). A thumb that cannot push against the fingers at all stays
+        # off the surface: a thumb beside the fingers squeezes nothing.
         k_curled = in_O(self._hand(curl, 0.0))
         index_tip = k_curled[8]
         across = np.cross(up, d)
@@ -257,29 +276,40 @@ class HumanGraspProposer:
             if touching[f]:
                 push -= self.geometry.nearest(k_curled[tip], part=part)[2]
         push = push / np.linalg.norm(push) if np.linalg.norm(push) > 1e-9 else None
-        best = None
+        poses = []
         for a in self.config.thumb_abductions:
             for s in self.config.thumb_curls:
                 try:
-                    k = in_O(self._hand({**curl, "thumb": s}, a))
+                    poses.append((a, float(s), in_O(self._hand({**curl, "thumb": s}, a))))
                 except HumanHandError:  # a thumb bent behind the palm: no human hand
                     continue
-                # touching with the distal phalanx, nothing of the thumb from its MCP on
-                # inside the object (its base, the thenar, may rest on it)
-                tol = self.config.touch_tolerance
-                distal = self._finger_clearance(k, "thumb", part, first=2)
-                if abs(distal) <= tol and self._finger_clearance(k, "thumb", part, first=1) >= -tol:
-                    miss = float(np.linalg.norm(k[4] - antipode))
-                    cosine = 0.0
-                    if push is not None:
-                        cosine = float(-self.geometry.nearest(k[4], part=part)[2] @ push)
-                        if cosine >= self.config.max_thumb_cosine:
-                            continue
-                    # opposition first: 1 cm of miss weighs as much as 0.01 of cosine
-                    score = cosine + miss
-                    if best is None or score < best[0]:
-                        best = (score, a, float(s))
+        best = None
+        for a, s, k in poses:
+            # touching the part with the distal phalanx, nothing of the thumb from its MCP on
+            # inside the object (its base, the thenar, may rest on it)
+            if abs(self._finger_clearance(k, "thumb", part, first=2)) > tol:
+                continue
+            if self._finger_clearance(k, "thumb", first=1) < -tol:
+                continue
+            miss = float(np.linalg.norm(k[4] - antipode))
+            cosine = 0.0
+            if push is not None:
+                cosine = float(-self.geometry.nearest(k[4], part=part)[2] @ push)
+                if cosine >= self.config.max_thumb_cosine:
+                    continue
+            # opposition first: 1 cm of miss weighs as much as 0.01 of cosine
+            score = cosine + miss
+            if best is None or score < best[0]:
+                best = (score, a, s)
         abduction = 0.0
         if best is not None:
             abduction, curl["thumb"], touching["thumb"] = best[1], best[2], True
+        else:  # no thumb pose pushes against the fingers: held off the object, nearest the
+            # antipode (nearest first, the first clear one taken)
+            for _, a, s, k in sorted(
+                (np.linalg.norm(k[4] - antipode), a, s, k) for a, s, k in poses
+            ):
+                if self._finger_clearance(k, "thumb", first=1) >= -tol:
+                    abduction, curl["thumb"] = a, s
+                    break
         return in_O(self._hand(curl, abduction)), X_OM, curl, touching

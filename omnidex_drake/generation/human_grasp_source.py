@@ -10,7 +10,9 @@ image's camera frame Cg. Offline, ``OfflineHumanGraspSource`` makes the same two
   reach: candidate approach directions come from the robot base toward the object, tilted down
   by ``tilts_deg`` and turned by ``yaws_deg``; with a named part (or a prompt's 3-D target
   point) the approach must also come into that part's surface (against its outward normal)
-  and the palm heads for it; for a handover the fingers keep ``free_clearance_m`` from the part
+  and the palm heads for it (for a part whose bounding-box centre the approach passes without
+  meeting the part, as through a handle's opening, for the part's own material nearest that
+  centre: ``part_aim_inset_m``); for a handover the fingers keep ``free_clearance_m`` from the part
   the receiver needs; a demo (one-shot) carries the demo's hand over in the object frame;
 * the object where the generator drew it, X_CgO: the observed pose X_CO, or, with the
   ``HallucinationConfig``, moved on the table and turned about its vertical axis as image
@@ -90,11 +92,19 @@ class SourceConfig:
     # An approach must come into a target point's surface: cos(angle to the inward normal) ≥
     # this (a named part's approach must instead reach the part before any other part).
     min_facing: float = 0.2
+    # The palm heads for a named part's bounding-box centre; where the approach through it
+    # misses the part (the centre of a loop handle lies in its opening), it heads instead for
+    # the part's surface point nearest that centre, moved this far (m) into the part's
+    # material (a mug handle's grip bar is 8 mm thick: 3 mm lands inside it).
+    part_aim_inset_m: float = 0.003
     # Handover: every keypoint of the fingers keeps this far from the receiver's part (m).
     free_clearance_m: float = 0.01
     # The proposer's fingertip grasp where the power grasp leaves a finger off the surface
     # (ProposerConfig.fingertip_gap, m; 0: power grasps only).
     fingertip_gap: float = ProposerConfig.fingertip_gap
+    # How many times the fingertip grasp is tried, the palm farther off each time
+    # (ProposerConfig.fingertip_steps).
+    fingertip_steps: int = ProposerConfig.fingertip_steps
     # The generated image's perturbation.
     hallucination: HallucinationConfig = dc.field(default_factory=HallucinationConfig)
 
@@ -129,7 +139,11 @@ class OfflineHumanGraspSource:
         self.config = config or SourceConfig()
         self._proposer = HumanGraspProposer(
             geometry=geometry,
-            config=ProposerConfig(hand_scale=hand_scale, fingertip_gap=self.config.fingertip_gap),
+            config=ProposerConfig(
+                hand_scale=hand_scale,
+                fingertip_gap=self.config.fingertip_gap,
+                fingertip_steps=self.config.fingertip_steps,
+            ),
         )
 
     def _approaches_W(
@@ -232,6 +246,7 @@ class OfflineHumanGraspSource:
         X_WO = X_WC @ X_CO
         R_OW = X_WO.rotation().inverse()
         target, n_O = self._target(part=part, target_O=target_O)
+        inner = self._inner_aim(target=target, part=part) if n_O is None else target
         produced, reasons = 0, []
         facing_O = self._part_direction(part) if n_O is None else None
         for d_W, up_W, what in self._approaches_W(X_WO=X_WO, p_WR=p_WR, facing_O=facing_O):
@@ -239,12 +254,15 @@ class OfflineHumanGraspSource:
             if n_O is not None and -float(d_O @ n_O) < self.config.min_facing:
                 reasons.append(f"{what}: does not come into the target point's surface")
                 continue
-            if part is not None and self._blocked(target=target, d_O=d_O, part=part):
+            aim = target
+            if part is not None and self._misses(target=target, d_O=d_O, part=part):
+                aim = inner  # through the part's opening: its own material instead
+            if part is not None and self._blocked(target=aim, d_O=d_O, part=part):
                 reasons.append(f"{what}: another part is in the way of the {part}")
                 continue
             try:
                 proposal = self._proposer.propose(
-                    approach_O=d_O, up_O=up_O, target_O=target, part=part
+                    approach_O=d_O, up_O=up_O, target_O=aim, part=part
                 )
             except ValueError as e:
                 reasons.append(f"{what}: {e}")
@@ -297,6 +315,18 @@ class OfflineHumanGraspSource:
         lo_p, hi_p = self.geometry.bounding_box(part=part)
         v = 0.5 * (lo_p + hi_p) - 0.5 * (lo + hi)
         return v / np.linalg.norm(v) if np.linalg.norm(v) > 0.01 else None
+
+    def _inner_aim(self, *, target: np.ndarray, part: str | None) -> np.ndarray:
+        """``target``, or where it lies outside ``part`` the part's surface point nearest it
+        moved ``part_aim_inset_m`` into the part."""
+        if part is None:
+            return target
+        distance, surface, n = self.geometry.nearest(target, part=part)
+        return target if distance <= 0.0 else surface - self.config.part_aim_inset_m * n
+
+    def _misses(self, *, target: np.ndarray, d_O: np.ndarray, part: str) -> bool:
+        """Whether the approach through ``target`` passes the part without meeting it."""
+        return self.geometry.ray_hit(target - 0.5 * d_O, d_O, part=part, max_length=1.0) is None
 
     def _blocked(self, *, target: np.ndarray, d_O: np.ndarray, part: str) -> bool:
         """Whether another part stands in front of ``part`` along the approach."""
