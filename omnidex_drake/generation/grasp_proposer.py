@@ -259,7 +259,8 @@ class HumanGraspProposer:
                     if n == 0:  # the straight finger is already inside: the palm is misplaced
                         return None
                     curl[f] = float(s)
-                    touching[f] = self._finger_clearance(k, f, part) <= tol
+                    # on the named part (any part counts when none is named)
+                    touching[f] = part is None or self._finger_clearance(k, f, part) <= tol
                     break
         # the thumb: of the (opposition, curl) pairs that put its distal phalanx on the part
         # (and no bit of it into any part), the one that pushes most squarely against the
@@ -306,9 +307,7 @@ class HumanGraspProposer:
             abduction, curl["thumb"], touching["thumb"] = best[1], best[2], True
         else:  # no thumb pose pushes against the fingers: held off the object, nearest the
             # antipode (nearest first, the first clear one taken)
-            for _, a, s, k in sorted(
-                (np.linalg.norm(k[4] - antipode), a, s, k) for a, s, k in poses
-            ):
+            for a, s, k in sorted(poses, key=lambda pose: np.linalg.norm(pose[2][4] - antipode)):
                 if self._finger_clearance(k, "thumb", first=1) >= -tol:
                     abduction, curl["thumb"] = a, s
                     break
