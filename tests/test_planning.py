@@ -123,12 +123,54 @@ def test_unreachable_pose_fails_with_a_message(plant):
     r = solve_arm_ik(plant=plant, X_WH=RigidTransform([3.0, 0.0, 0.5]))
     assert not r.success
     assert "reach" in r.message and "3.0" in r.message
-    # Within the reach bound but inside the table: no seed passes the distance check.
+    # Within the reach bound but inside the table: the hand itself overlaps the table there,
+    # so the IK stops after the first seed and says so.
     config = PlanningConfig(num_random_seeds=2, use_named_seeds=False, max_iterations=100)
     X_WH = RigidTransform(RollPitchYaw(np.pi, 0.0, 0.0), [0.5, 0.0, -0.1])
     r = solve_arm_ik(plant=plant, X_WH=X_WH, config=config)
     assert not r.success
-    assert "no IK solution" in r.message and r.num_seeds_tried == 3
+    assert "no IK solution" in r.message and r.num_seeds_tried == 1
+    assert "the hand itself" in r.message and "table::top" in r.message
+
+
+def test_hand_clearance_is_the_plants_own_distance_for_the_hand_side(plant, side_grasp):
+    # At the side grasp the closest robot-environment pair is the palm and the can: the
+    # arm-free clearance of the hand placed at that pose finds the same pair and distance.
+    d, a, b = plant.closest_pair(q_arm=side_grasp)
+    X_WH = plant.hand_pose(q_arm=side_grasp)
+    c = plant.hand_clearance(X_WH=X_WH, q_hand=plant.default_hand_q)
+    assert a.startswith("hand::") and b.startswith("can::")
+    assert (c.hand_geometry, c.other_geometry) == (a, b)
+    assert c.distance == pytest.approx(d, abs=1e-9)
+    assert 0.1 < c.radius < 0.5  # the Inspire and the wrist adapter about H's origin
+    # Without the target object the nearest thing is farther (the table).
+    far = plant.hand_clearance(X_WH=X_WH, q_hand=plant.default_hand_q, exclude_target=True)
+    assert far.distance > d and not far.other_geometry.startswith("can::")
+    # Lowered 6 cm, the hand sinks into the table.
+    low = RigidTransform(X_WH.rotation(), X_WH.translation() - [0.0, 0.0, 0.06])
+    assert plant.hand_clearance(X_WH=low, q_hand=plant.default_hand_q).distance < 0.0
+
+
+def test_a_pose_the_hand_itself_blocks_fails_after_one_seed_as_every_seed_would(
+    plant, side_grasp, monkeypatch
+):
+    # The side grasp pose lowered 6 cm puts the hand into the table: no arm configuration
+    # can clear that, so one seed is enough to say so...
+    X_WH = plant.hand_pose(q_arm=side_grasp)
+    low = RigidTransform(X_WH.rotation(), X_WH.translation() - [0.0, 0.0, 0.06])
+    config = PlanningConfig(num_random_seeds=3, max_iterations=100)
+    r = solve_arm_ik(plant=plant, X_WH=low, q_seed=side_grasp, config=config)
+    assert not r.success and r.num_seeds_tried == 1
+    assert "the hand itself" in r.message and "table::top" in r.message
+    # ... and without the shortcut every seed fails, as it said.
+    import omnidex_drake.planning.ik as ik
+
+    monkeypatch.setattr(ik, "_hand_blocked", lambda *args: "")
+    r_all = solve_arm_ik(plant=plant, X_WH=low, q_seed=side_grasp, config=config)
+    assert not r_all.success and r_all.num_seeds_tried == 1 + 3 + len(plant.arm_spec.configurations)
+    # A pose the hand leaves clear is solved as before.
+    r_free = solve_arm_ik(plant=plant, X_WH=X_WH, q_seed=side_grasp, config=config)
+    assert r_free.success, r_free.message
 
 
 def test_nan_inputs_raise_value_error(plant, side_grasp):

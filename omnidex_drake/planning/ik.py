@@ -221,6 +221,15 @@ def solve_arm_ik(
             return attempt
         if best is None or _badness(attempt, config) < _badness(best, config):
             best = attempt
+        blocked = _hand_blocked(plant, X_WH, hand, exclude_target, config) if i == 0 else ""
+        if blocked:  # no other seed can help
+            best.solve_time = time.perf_counter() - start
+            best.message = (
+                f"no IK solution for the hand pose p_WH = "
+                f"{np.round(X_WH.translation(), 4).tolist()} m: {blocked}; the given seed's "
+                f"attempt: {best.message} (SNOPT: {best.status})"
+            )
+            return best
     assert best is not None
     best.num_seeds_tried = len(seeds)
     best.solve_time = time.perf_counter() - start
@@ -229,6 +238,31 @@ def solve_arm_ik(
         f"from {len(seeds)} seeds; best attempt: {best.message} (SNOPT: {best.status})"
     )
     return best
+
+
+def _hand_blocked(
+    plant: PlanningPlant,
+    X_WH: RigidTransform,
+    q_hand: np.ndarray,
+    exclude_target: bool,
+    config: PlanningConfig,
+) -> str:
+    """Why no arm configuration can put the hand at ``X_WH``, or "": the bodies outboard of
+    the arm's last joint, placed there, come closer to the environment than the check below
+    accepts by more than the pose tolerances could move them (so every seed would fail)."""
+    c = plant.hand_clearance(X_WH=X_WH, q_hand=q_hand, exclude_target=exclude_target)
+    # the largest rotation the check accepts (its slop is in 1 − cos θ)
+    theta = float(
+        np.arccos(np.clip(np.cos(config.orientation_tolerance) - _ROTATION_COS_SLACK, -1, 1))
+    )
+    moved = config.position_tolerance + _POSITION_SLACK + theta * c.radius
+    if c.distance >= config.min_distance - _DISTANCE_SLACK - moved:
+        return ""
+    return (
+        f"the hand itself, placed there, is {1000 * c.distance:.1f} mm from "
+        f"{c.other_geometry} ({c.hand_geometry}), under min_distance "
+        f"{config.min_distance} m whatever the arm's joints"
+    )
 
 
 def _evaluate(

@@ -51,6 +51,7 @@ class PlanningPlant:
         environment = [plant.GetModelInstanceByName(o.instance_name) for o in scenario.objects]
         if scenario.table.enabled:
             environment.append(plant.GetModelInstanceByName("table"))
+        self.environment_instances = list(environment)
         robot_geometries = self._geometries(plant, robot)
         environment_geometries = self._geometries(plant, environment)
         scene_graph.collision_filter_manager().Apply(
@@ -88,6 +89,7 @@ class PlanningPlant:
             plant.GetMyContextFromRoot(self._contexts[False])
         )
         self.p_W_shoulder, self.reach = self._reach()
+        self._hand_clearance = None
 
     def _reach(self) -> tuple[np.ndarray, float]:
         """The first arm joint's origin in W and an upper bound of the distance from it to the
@@ -237,6 +239,18 @@ class PlanningPlant:
             inspector.GetName(closest.id_A),
             inspector.GetName(closest.id_B),
         )
+
+    def hand_clearance(
+        self, *, X_WH: RigidTransform, q_hand: np.ndarray, exclude_target: bool = False
+    ):
+        """The closest pair between the bodies outboard of the arm's last joint (placed with
+        the hand base at ``X_WH``, the hand joints at ``q_hand``) and the environment, with no
+        arm configuration involved: a ``hand_clearance.Clearance``."""
+        if self._hand_clearance is None:
+            from omnidex_drake.planning.hand_clearance import HandClearance
+
+            self._hand_clearance = HandClearance(self)
+        return self._hand_clearance.closest(X_WH=X_WH, q_hand=q_hand, exclude_target=exclude_target)
 
     def random_arm_q(self, rng: np.random.Generator) -> np.ndarray:
         """A uniform random arm configuration within the joint limits (continuous joints in
