@@ -165,7 +165,7 @@ def test_a_pose_the_hand_itself_blocks_fails_after_one_seed_as_every_seed_would(
     # ... and without the shortcut every seed fails, as it said.
     import omnidex_drake.planning.ik as ik
 
-    monkeypatch.setattr(ik, "_hand_blocked", lambda *args: "")
+    monkeypatch.setattr(ik, "hand_blocked", lambda *args: "")
     r_all = solve_arm_ik(plant=plant, X_WH=low, q_seed=side_grasp, config=config)
     assert not r_all.success and r_all.num_seeds_tried == 1 + 3 + len(plant.arm_spec.configurations)
     # A pose the hand leaves clear is solved as before.
@@ -342,6 +342,24 @@ def test_lift_into_the_unreachable_raises_planning_error(plant, side_grasp):
 
 
 # ---- config ----------------------------------------------------------------------------------
+def test_a_grasp_the_hand_itself_blocks_fails_before_any_ik(plant, side_grasp, monkeypatch):
+    # The side grasp lowered 6 cm: the hand would be in the table, whatever the arm does, so
+    # the plan fails without solving a single IK and names the pose and the pair.
+    import omnidex_drake.planning.motion as motion_module
+
+    def no_ik(**kwargs):
+        raise AssertionError("an IK was solved for a pose the hand itself blocks")
+
+    monkeypatch.setattr(motion_module, "solve_arm_ik", no_ik)
+    X_WH = plant.hand_pose(q_arm=side_grasp)
+    low = RigidTransform(X_WH.rotation(), X_WH.translation() - [0.0, 0.0, 0.06])
+    with pytest.raises(PlanningError) as e:
+        plan_grasp_motion(plant=plant, q_current=side_grasp, X_WH_grasp=low)
+    assert e.value.segment in ("approach", "advance")
+    assert "no arm configuration puts the hand at" in str(e.value)
+    assert "the hand itself" in str(e.value) and "table::top" in str(e.value)
+
+
 def test_config_round_trips_yaml():
     config = PlanningConfig(min_distance=0.01, pre_grasp_distance=0.12, num_random_seeds=3)
     text = yaml_dump_typed(config)

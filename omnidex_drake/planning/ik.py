@@ -221,7 +221,7 @@ def solve_arm_ik(
             return attempt
         if best is None or _badness(attempt, config) < _badness(best, config):
             best = attempt
-        blocked = _hand_blocked(plant, X_WH, hand, exclude_target, config) if i == 0 else ""
+        blocked = hand_blocked(plant, X_WH, hand, exclude_target, config) if i == 0 else ""
         if blocked:  # no other seed can help
             best.solve_time = time.perf_counter() - start
             best.message = (
@@ -240,7 +240,7 @@ def solve_arm_ik(
     return best
 
 
-def _hand_blocked(
+def hand_blocked(
     plant: PlanningPlant,
     X_WH: RigidTransform,
     q_hand: np.ndarray,
@@ -250,7 +250,7 @@ def _hand_blocked(
     """Why no arm configuration can put the hand at ``X_WH``, or "": the bodies outboard of
     the arm's last joint, placed there, come closer to the environment than the check below
     accepts by more than the pose tolerances could move them (so every seed would fail)."""
-    c = plant.hand_clearance(X_WH=X_WH, q_hand=q_hand, exclude_target=exclude_target)
+    c = plant.hand_clearance(X_WH=X_WH, q_hand=plant.hand_q(q_hand), exclude_target=exclude_target)
     # the largest rotation the check accepts (its slop is in 1 − cos θ)
     theta = float(
         np.arccos(np.clip(np.cos(config.orientation_tolerance) - _ROTATION_COS_SLACK, -1, 1))

@@ -33,7 +33,7 @@ from pydrake.math import RigidTransform
 from pydrake.trajectories import PiecewisePolynomial
 
 from omnidex_drake.planning.config import PlanningConfig
-from omnidex_drake.planning.ik import solve_arm_ik
+from omnidex_drake.planning.ik import hand_blocked, solve_arm_ik
 from omnidex_drake.planning.plant import PlanningPlant
 from omnidex_drake.planning.timing import spline_trajectory, trapezoid_trajectory
 
@@ -202,6 +202,28 @@ def _cartesian_waypoints(
     return np.array(waypoints)
 
 
+def _check_hand_clear(
+    plant: PlanningPlant,
+    segment: str,
+    what: str,
+    poses: list[RigidTransform],
+    hands: list[np.ndarray],
+    exclude_target: bool,
+    config: PlanningConfig,
+) -> None:
+    """Raises PlanningError for the first of ``poses`` (with its hand vector) at which the hand
+    itself blocks every arm configuration (``ik.hand_blocked``)."""
+    for k, (X_WH, q_hand) in enumerate(zip(poses, hands, strict=True), start=1):
+        reason = hand_blocked(plant, X_WH, q_hand, exclude_target, config)
+        if reason:
+            where = f"{what} {k} of {len(poses)}" if len(poses) > 1 else what
+            raise PlanningError(
+                segment,
+                f"{where}: no arm configuration puts the hand at p_WH = "
+                f"{np.round(X_WH.translation(), 4).tolist()} m: {reason}",
+            )
+
+
 def _check_path(
     *, plant: PlanningPlant, q0: np.ndarray, q1: np.ndarray, q_hand, config: PlanningConfig
 ) -> None:
@@ -326,10 +348,6 @@ def plan_grasp_motion(
         palm_normal_H=plant.hand_spec.palm_normal_H,
         distance=max(config.pre_grasp_distance, preshape_distance),
     )
-    pre = solve_arm_ik(plant=plant, X_WH=X_pre, q_hand=hand, q_seed=q0, config=config)
-    if not pre.success:
-        raise PlanningError("approach", f"pre-grasp pose: {pre.message}")
-
     advance_poses = _line_poses(X_pre, X_WH_grasp, config.num_advance_waypoints)
     to_go = [np.linalg.norm(X.translation() - X_WH_grasp.translation()) for X in advance_poses]
     share = (
@@ -338,6 +356,20 @@ def plan_grasp_motion(
         else np.zeros(len(advance_poses))
     )
     hands = [hand + b * (hand_grasp - hand) for b in share]
+    X_lift = RigidTransform(
+        X_WH_grasp.rotation(), X_WH_grasp.translation() + [0.0, 0.0, config.lift_height]
+    )
+    lift_poses = _line_poses(X_WH_grasp, X_lift, config.num_lift_waypoints)
+    # Poses the hand itself blocks fail before any IK (each IK would fail anyway).
+    _check_hand_clear(plant, "approach", "pre-grasp pose", [X_pre], [hand], False, config)
+    _check_hand_clear(plant, "advance", "waypoint", advance_poses[1:], hands[1:], True, config)
+    n_lift = len(lift_poses) - 1
+    _check_hand_clear(plant, "lift", "waypoint", lift_poses[1:], [hand_lift] * n_lift, True, config)
+
+    pre = solve_arm_ik(plant=plant, X_WH=X_pre, q_hand=hand, q_seed=q0, config=config)
+    if not pre.success:
+        raise PlanningError("approach", f"pre-grasp pose: {pre.message}")
+
     advance_q = _cartesian_waypoints(
         plant=plant,
         segment="advance",
@@ -375,10 +407,6 @@ def plan_grasp_motion(
         trajectory=spline_trajectory(waypoints=advance_q, velocity_limits=v, acceleration_limits=a),
     )
 
-    X_lift = RigidTransform(
-        X_WH_grasp.rotation(), X_WH_grasp.translation() + [0.0, 0.0, config.lift_height]
-    )
-    lift_poses = _line_poses(X_WH_grasp, X_lift, config.num_lift_waypoints)
     lift_q = _cartesian_waypoints(
         plant=plant,
         segment="lift",
