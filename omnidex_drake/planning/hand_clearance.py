@@ -75,8 +75,8 @@ class HandClearance:
     def __init__(self, planning) -> None:
         """``planning``: the scenario's ``PlanningPlant`` (its shapes, its default poses)."""
         plant = planning.plant
-        context = planning.plant.GetMyContextFromRoot(planning._contexts[False])
-        query = plant.get_geometry_query_input_port().Eval(context)
+        # the environment stays at its scenario pose in every planning context
+        query = plant.get_geometry_query_input_port().Eval(planning.context())
         inspector = query.inspector()
         last_joint = planning.arm_joints[-1]
         outboard = plant.GetBodiesKinematicallyAffectedBy([last_joint.index()])
