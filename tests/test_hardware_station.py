@@ -18,6 +18,7 @@ from omnidex_drake.evaluation.hardware_grasp import (
     run_hardware_grasp,
 )
 from omnidex_drake.evaluation.station_grasp import demo_scenario, station_grasp
+from omnidex_drake.hardware.inspire_emulator import EmulatedHandConfig
 from omnidex_drake.hardware.inspire_transports import (
     CanTransportConfig,
     ModbusRtuTransportConfig,
@@ -227,9 +228,13 @@ def test_the_full_grasp_sequence_runs_against_the_emulators(
     assert outcome.commands_beyond_limits == 0 and not outcome.faults
     assert sorted(outcome.locked_fingers) == sorted(outcome.target_force_N)
     # every finger holds near its target: at most the force gained in one poll above it (the
-    # emulated can's spring, 10 g per count, closing 2.4 s from q_pre to q_squeeze, 40 ms)
+    # emulated can's spring, 10 g per count, closing 2.4 s from q_pre to q_squeeze, 40 ms),
+    # and at most one spring count below it (the held angle may settle back by one count:
+    # on 2026-12-24 the thumb held 5.0995 N against a 5.1338 N target in some runs, at fe424d1
+    # as at later commits, depending on when the polls fell)
+    count_N = EmulatedHandConfig().stiffness_g_per_count * 9.81e-3
     for finger, target in outcome.target_force_N.items():
-        assert target <= outcome.final_finger_force_N[finger] <= target + 3.0, finger
+        assert target - count_N <= outcome.final_finger_force_N[finger] <= target + 3.0, finger
         assert outcome.max_finger_force_N[finger] <= 9.81 + 0.1  # the FORCE_SET ceiling
     assert 0.8 <= outcome.real_time_factor <= 1.05
     assert outcome.loop_rate_hz > 0.8 * outcome.theoretical_rate_hz
