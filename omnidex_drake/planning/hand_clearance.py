@@ -4,9 +4,10 @@ The bodies outboard of the arm's last joint (its end-effector link, the wrist ad
 hand) sit rigidly at X_WH once the hand joints are fixed, whatever the arm's joints are. So
 their signed distance to the environment at a desired hand pose is known before any IK: if it
 is under the IK's ``min_distance`` by more than the IK's pose tolerances can move them, no arm
-configuration reaches that pose. ``solve_arm_ik`` asks this after its first seed fails and
-then stops, instead of trying every other seed (about 0.3 s each where collisions block the
-pose; 13 seeds for each of 12 symmetric alternatives on a cluttered table).
+configuration reaches that pose. ``plan_grasp_motion`` asks this for its pre-grasp, advance
+and lift poses before any IK, and ``solve_arm_ik`` after its first seed fails, instead of
+trying every other seed (about 0.3 s each where collisions block the pose; 13 seeds for each
+of 12 symmetric alternatives on a cluttered table).
 
 A standalone ``SceneGraph`` holds copies of the planning plant's collision shapes: the
 environment's (table and objects) anchored at their scenario poses, the hand side's on one
