@@ -535,6 +535,13 @@ def run(
         bool, typer.Option(help="The offline generator moves the object (3 cm, 20°).")
     ] = False,
     seed: Annotated[int, typer.Option(help="Seed of the depth noise and the hallucination.")] = 0,
+    rehearsals: Annotated[
+        int,
+        typer.Option(
+            help="Grasps that may be rehearsed on the model of the scene before one runs "
+            "(0: off, the paper's method)."
+        ),
+    ] = 20,
     recording: Annotated[bool, typer.Option(help="Write the Meshcat recording.html.")] = True,
 ) -> None:
     """The main job: prompt + RGB-D observation → human grasp → perception → transfer →
@@ -555,6 +562,7 @@ def run(
         transfer=transfer,
         force_feedback=force,
         seed=seed,
+        rehearsals=rehearsals,
     )
     config.source.hallucination.enabled = hallucinate
     config.source.hallucination.seed = seed
@@ -611,6 +619,13 @@ def evaluate(
     trials: Annotated[int, typer.Option(help="Repetitions of each trial (own seeds).")] = 1,
     processes: Annotated[int, typer.Option(help="Worker processes running trials.")] = 2,
     seed: Annotated[int, typer.Option(help="Base seed of the trials' seeds.")] = 0,
+    rehearsals: Annotated[
+        int,
+        typer.Option(
+            help="Grasps a job may rehearse on its model of the scene before one runs "
+            "(0: off, the paper's method)."
+        ),
+    ] = 20,
     quick: Annotated[
         bool,
         typer.Option(help="A representative subset: the first trial of each task, one hand."),
@@ -644,6 +659,7 @@ def evaluate(
         processes=processes,
         seed=seed,
         quick=quick,
+        rehearsals=rehearsals,
     )
     if hands:
         config.hands = hands

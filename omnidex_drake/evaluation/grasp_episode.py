@@ -422,7 +422,30 @@ def run_grasp(
     of simulated time (custom metrics, debugging)."""
     config = config or GraspRunConfig()
     plan = plan_episode(scenario=scenario, grasp=grasp, config=config, X_WO_planned=X_WO_planned)
-    spec = load_hand_spec(scenario.hand.model)
+    return execute_plan(
+        plan=plan,
+        grasp=grasp,
+        config=config,
+        out_dir=out_dir,
+        meshcat=meshcat,
+        progress=progress,
+        monitor=monitor,
+    )
+
+
+def execute_plan(
+    *,
+    plan: EpisodePlan,
+    grasp: RobotGrasp,
+    config: GraspRunConfig,
+    out_dir: Path | None = None,
+    meshcat: Meshcat | None = None,
+    progress: bool = False,
+    monitor=None,
+) -> GraspOutcome:
+    """Simulates ``plan`` (from ``plan_episode`` with the same ``grasp`` and ``config``) on
+    its scenario; a plan without motion gives the failed outcome at once (``run_grasp``)."""
+    spec = load_hand_spec(plan.scenario.hand.model)
     if plan.motion is None:  # no motion at all
         outcome = GraspOutcome(
             success=False,

@@ -44,8 +44,14 @@ from pydrake.common.schema import Transform
 from pydrake.math import RigidTransform, RollPitchYaw
 
 from omnidex_drake.evaluation.contact_parts import intent_rating, intent_score
-from omnidex_drake.evaluation.grasp_episode import GraspRunConfig, run_grasp, target_forces
+from omnidex_drake.evaluation.grasp_episode import (
+    GraspRunConfig,
+    execute_plan,
+    run_grasp,
+    target_forces,
+)
 from omnidex_drake.evaluation.outcome import GraspOutcome
+from omnidex_drake.evaluation.rehearsal import Rehearsal, rehearse
 from omnidex_drake.generation.human_grasp_source import (
     GraspSourceError,
     NoGraspError,
@@ -183,6 +189,13 @@ class JobConfig:
     # original's place in the ranking (the original runs where IK rejects the shifted one).
     # Not for a target point or a demo, which pin where the hand goes.
     recentre_max_m: float = 0.0
+    # How many of the gathered grasps may be rehearsed (evaluation/rehearsal.py): planned and
+    # simulated on the scene as the robot believes it (the object's catalogue model at its
+    # perceived pose) before the real execution. A grasp whose rehearsal does not hold the
+    # object gives way to the next; when none of them holds, the first rehearsed grasp runs.
+    # 0: off, the paper's method (the first ranked grasp that IK accepts runs). A rehearsal
+    # costs one simulated episode, 1.5-9 s on this project's 2-core VM (2026-12-24).
+    rehearsals: int = 20
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
     # The execution (planning, controller, sequencer, target force).
@@ -219,6 +232,10 @@ class JobReport:
     timings_s: dict[str, float]
     execution: GraspOutcome | None
     files: dict[str, str] = dc.field(default_factory=dict)
+    # What the executed grasp's rehearsal did ("held (lift 10.0 cm, slip 1 mm)"; "" when it
+    # was not rehearsed), and how many grasps were rehearsed in all.
+    rehearsal: str = ""
+    rehearsed: int = 0
 
     def to_json_dict(self) -> dict:
         d = dc.asdict(self)
@@ -331,6 +348,8 @@ def run_job(
     for name in ("max_candidates", "rank_candidates"):
         if getattr(config, name) < 1:
             raise JobInputError(f"{name} must be at least 1, got {getattr(config, name)}")
+    if config.rehearsals < 0:
+        raise JobInputError(f"rehearsals must be 0 or more, got {config.rehearsals}")
     load_hand_spec(config.hand)  # an unknown hand fails here, naming the known ones
     object_model, mesh_path = _object_model(config, out)
     spec = load_object_spec(object_model)
@@ -460,12 +479,55 @@ def run_job(
             return None
         return shifted, ratio, f"shifted {1000 * np.linalg.norm(e_O):.0f} mm"
 
+    # rehearsed grasps that did not hold: the first runs when none holds (JobConfig.rehearsals)
+    unheld: list[tuple[Rehearsal, object, str, list[float]]] = []
+    rehearsed = [0]
+
+    def execute_rehearsed(r: Rehearsal, grasp, description: str, error):
+        """Runs a rehearsed grasp's plan on the station."""
+        result = execute_plan(
+            plan=r.plan,
+            grasp=grasp,
+            config=run_config,
+            out_dir=out,
+            meshcat=meshcat,
+            progress=progress,
+        )
+        if out is not None:
+            grasp.save(out / "robot_grasp.json")
+        lap("execute", result.summary_lines()[0])
+        return result, description, error, r.summary()
+
+    def rehearse_then_execute(k: int, grasp, description: str, error):
+        """Rehearses a grasp and runs it if the rehearsal held; None otherwise (the next
+        grasp is due, or the first unheld one once the rehearsals are spent)."""
+        r = rehearse(scenario=scene, grasp=grasp, config=run_config, X_WO_planned=X_WO_planned)
+        if r.plan.motion is None:
+            rejected.append(f"{description}: {r.outcome.failure}")
+            lap(f"execute_{k}", "no arm motion reaches it")
+            return None
+        rehearsed[0] += 1
+        lap(f"rehearse_{k}", r.summary())
+        if r.held:
+            return execute_rehearsed(r, grasp, description, error)
+        rejected.append(f"{description}: rehearsed: {r.summary()}")
+        unheld.append((r, grasp, description, error))
+        return None
+
     def execute_best():
         """Runs the best gathered grasp (its re-centred version first, the original on an IK
-        rejection of it); None (and the next one is due) when IK rejects them all."""
+        rejection of it), rehearsed first while ``config.rehearsals`` allows; None (and the
+        next one is due) when IK rejects them all or none of their rehearsals holds."""
         ranked.sort(key=lambda r: r[:3])
         _, _, k, options, error = ranked.pop(0)
         for grasp, description in options:
+            if rehearsed[0] < config.rehearsals:
+                done = rehearse_then_execute(k, grasp, description, error)
+                if done is not None:
+                    return done
+                continue
+            if unheld:  # the rehearsals are spent and none held: the first of them runs
+                return execute_rehearsed(*unheld.pop(0))
             result = run_grasp(
                 scenario=scene,
                 grasp=grasp,
@@ -482,7 +544,7 @@ def run_job(
             if out is not None:
                 grasp.save(out / "robot_grasp.json")
             lap("execute", result.summary_lines()[0] if result.summary_lines() else "")
-            return result, description, error
+            return result, description, error, ""
         return None
 
     candidates = source.candidates(
@@ -567,8 +629,11 @@ def run_job(
         rejected.append(str(e))
     except GraspSourceError as e:
         raise JobInputError(str(e)) from e
+    if executed is None and unheld:  # no rehearsal held: the first rehearsed grasp runs
+        executed = execute_rehearsed(*unheld.pop(0))
+    rehearsal = ""
     if executed is not None:
-        outcome, chosen, generated_error = executed
+        outcome, chosen, generated_error, rehearsal = executed
     return _report(
         config=config,
         request=request,
@@ -580,6 +645,8 @@ def run_job(
         generated_error=generated_error,
         timings=timings,
         out=out,
+        rehearsal=rehearsal,
+        rehearsed=rehearsed[0],
     )
 
 
@@ -624,7 +691,19 @@ def no_thumb_opposition(grasp, *, max_cosine: float, min_touching: int) -> str:
 
 
 def _report(
-    *, config, request, spec, outcome, chosen, rejected, object_error, generated_error, timings, out
+    *,
+    config,
+    request,
+    spec,
+    outcome,
+    chosen,
+    rejected,
+    object_error,
+    generated_error,
+    timings,
+    out,
+    rehearsal="",
+    rehearsed=0,
 ) -> JobReport:
     if outcome is None:
         failure = "no_grasp: " + ("; ".join(rejected[:4]) or "the source gave no candidate")
@@ -656,6 +735,8 @@ def _report(
         rejected_candidates=rejected,
         timings_s=timings,
         execution=outcome,
+        rehearsal=rehearsal,
+        rehearsed=rehearsed,
     )
     if out is not None:
         report.files = {**(outcome.files if outcome else {}), "outcome": "outcome.json"}

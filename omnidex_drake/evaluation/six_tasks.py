@@ -220,6 +220,9 @@ class EvalConfig:
     max_candidates: int = JobConfig.max_candidates
     # Checked candidates a job gathers before executing the best (JobConfig.rank_candidates).
     rank_candidates: int = JobConfig.rank_candidates
+    # Grasps a job may rehearse on its model of the scene before executing one
+    # (JobConfig.rehearsals; 0: off, the paper's method).
+    rehearsals: int = JobConfig.rehearsals
     # The execution of every trial (force_feedback is set by the variant).
     execution: GraspRunConfig = dc.field(default_factory=GraspRunConfig)
 
@@ -331,6 +334,7 @@ def trial_job_config(*, run: TrialRun, config: EvalConfig, prompt_dir: Path) -> 
         seed=run.seed,
         max_candidates=config.max_candidates,
         rank_candidates=config.rank_candidates,
+        rehearsals=config.rehearsals,
         source=SourceConfig(hallucination=hallucination),
         execution=dc.replace(config.execution),
     )
