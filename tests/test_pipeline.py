@@ -107,7 +107,7 @@ def test_ranked_candidates_run_those_that_carry_the_object_then_the_best_opposed
     object with at most ``rank_hold_ratio`` F_target (1.5 here; off by default) run first,
     each group the one whose thumb pushes most squarely against the fingers first; 1 keeps
     the source's order. The arm's plan is replaced by an IK rejection so that every checked
-    grasp is executed in turn."""
+    grasp is executed in turn (without rehearsals, tests/test_rehearsal.py)."""
     from types import SimpleNamespace
 
     from omnidex_drake.evaluation import pipeline
@@ -126,7 +126,11 @@ def test_ranked_candidates_run_those_that_carry_the_object_then_the_best_opposed
     def executed_keys(rank: int) -> list[tuple[bool, float]]:
         seen = []
         config = JobConfig(
-            max_candidates=8, rank_candidates=rank, rank_hold_ratio=1.5, recentre_max_m=0.04
+            max_candidates=8,
+            rank_candidates=rank,
+            rank_hold_ratio=1.5,
+            recentre_max_m=0.04,
+            rehearsals=0,
         )
 
         def rejecting_run_grasp(*, grasp, config: object, **_):

@@ -254,6 +254,8 @@ class EvalConfig:
             problems.append(f"trials must be at least 1, got {self.trials}")
         if self.processes < 1:
             problems.append(f"processes must be at least 1, got {self.processes}")
+        if self.rehearsals < 0:
+            problems.append(f"rehearsals must be 0 or more, got {self.rehearsals}")
         if problems:
             raise ValueError("invalid evaluation: " + "; ".join(problems))
 
