@@ -309,11 +309,20 @@ def grasp(
             "drivers, e.g. diagrams/hil.yaml; emulate: true drivers start their emulators)."
         ),
     ] = False,
+    rehearse: Annotated[
+        bool,
+        typer.Option(
+            help="--hardware: simulate the plan with the object's model first and move the "
+            "robot only if that held the object."
+        ),
+    ] = False,
 ) -> None:
     """Execute a robot grasp in simulation (or --hardware on the drivers): approach, close
     under force control, lift, hold."""
     if hardware:
-        _hardware_grasp(grasp_file=grasp_file, out=out, scenario=scenario, force=force)
+        _hardware_grasp(
+            grasp_file=grasp_file, out=out, scenario=scenario, force=force, rehearse=rehearse
+        )
         return
     from pydrake.common.schema import Transform
     from pydrake.math import RigidTransform, RollPitchYaw
@@ -382,7 +391,9 @@ def _report_outcome(outcome, out: Path) -> None:
         raise typer.Exit(code=1)
 
 
-def _hardware_grasp(*, grasp_file: Path, out: Path, scenario: Path | None, force: bool) -> None:
+def _hardware_grasp(
+    *, grasp_file: Path, out: Path, scenario: Path | None, force: bool, rehearse: bool
+) -> None:
     from omnidex_drake.evaluation.grasp_episode import GraspRunConfig
     from omnidex_drake.evaluation.hardware_grasp import HARDWARE_RUN_CONFIG, run_hardware_grasp
     from omnidex_drake.retarget.robot_grasp import RobotGrasp
@@ -393,9 +404,15 @@ def _hardware_grasp(*, grasp_file: Path, out: Path, scenario: Path | None, force
     s = load_scenario(filename=scenario)
     config = GraspRunConfig(**{**HARDWARE_RUN_CONFIG, "force_feedback": force})
     outcome = run_hardware_grasp(
-        scenario=s, grasp=robot_grasp, config=config, out_dir=out, progress=True
+        scenario=s,
+        grasp=robot_grasp,
+        config=config,
+        out_dir=out,
+        progress=True,
+        rehearse=rehearse,
     )
-    if all(getattr(d, "emulate", False) for d in s.drivers.values()):
+    moved = outcome.final_phase != "NOT_STARTED"  # a failed rehearsal moves nothing
+    if moved and all(getattr(d, "emulate", False) for d in s.drivers.values()):
         # against emulators: the same grasp on the devices' pure simulation, for comparison
         import json
 

@@ -204,3 +204,75 @@ def test_rehearsals_round_trip_the_job_yaml():
     config = dc.replace(JobConfig(), rehearsals=7)
     back = yaml_load_typed(schema=JobConfig, data=yaml_dump_typed(config, schema=JobConfig))
     assert back.rehearsals == 7
+
+
+@pytest.fixture(scope="module")
+def retargeted_can():
+    from omnidex_drake.generation.offline_grasp import offline_robot_grasp
+
+    return offline_robot_grasp(hand="inspire", object_name="can", squeeze_offset=0.02).grasp
+
+
+def test_a_hardware_grasp_moves_only_after_its_rehearsal_held(retargeted_can):
+    """``run_hardware_grasp(rehearse=True)`` on the devices' simulation: the retargeted can
+    grasp held in its rehearsal at the simulation's settings and then ran on the devices; at
+    ``HARDWARE_RUN_CONFIG`` (a locked finger holds where its force was read, 2.4 s closing)
+    the rehearsal dropped the can, and nothing moved."""
+    from omnidex_drake.evaluation.hardware_grasp import HARDWARE_RUN_CONFIG, run_hardware_grasp
+    from tests.test_hardware_station import _emulated
+
+    s = _emulated(demo_scenario("inspire", "can"))
+    ran = run_hardware_grasp(
+        scenario=s,
+        grasp=retargeted_can,
+        config=GraspRunConfig(),
+        simulate_devices=True,
+        rehearse=True,
+    )
+    assert ran.rehearsal.startswith("held")
+    assert ran.sim_time_s > 0 and "CLOSE" in ran.phase_times_s
+    refused = run_hardware_grasp(
+        scenario=s,
+        grasp=retargeted_can,
+        config=GraspRunConfig(**HARDWARE_RUN_CONFIG),
+        simulate_devices=True,
+        rehearse=True,
+    )
+    assert not refused.success
+    assert refused.failure.startswith("rehearsal did not hold the object: failed_dropped")
+    assert refused.final_phase == "NOT_STARTED" and refused.sim_time_s == 0.0
+    assert refused.phase_times_s == {}
+    unrehearsed = run_hardware_grasp(
+        scenario=s, grasp=retargeted_can, config=GraspRunConfig(), simulate_devices=True
+    )
+    assert unrehearsed.rehearsal == ""
+
+
+def test_cli_hardware_grasp_with_rehearse_refuses_a_grasp_that_drops(retargeted_can, tmp_path):
+    """``omnidex grasp --hardware --rehearse`` on the emulators: the rehearsal at the hardware
+    settings drops the can, so the command exits 1 before any motion."""
+    import json
+    from pathlib import Path
+
+    from tests.test_cli import run
+
+    path = tmp_path / "can.json"
+    retargeted_can.save(path)
+    hil = Path(__file__).parents[1] / "diagrams" / "scenarios" / "hil.yaml"
+    out = tmp_path / "out"
+    result = run(
+        "grasp",
+        "--hardware",
+        "--rehearse",
+        "--scenario",
+        str(hil),
+        "--grasp",
+        str(path),
+        "--out",
+        str(out),
+    )
+    assert result.returncode == 1, result.stdout + result.stderr
+    outcome = json.loads((out / "outcome.json").read_text())
+    assert outcome["failure"].startswith("rehearsal did not hold the object")
+    assert outcome["final_phase"] == "NOT_STARTED" and outcome["commands_beyond_limits"] == 0
+    assert not (out / "device_simulation.json").exists()

@@ -39,6 +39,7 @@ from omnidex_drake.evaluation.grasp_episode import (
     plan_episode,
     preshape_schedule,
 )
+from omnidex_drake.evaluation.rehearsal import rehearse_plan
 from omnidex_drake.hands import load_hand_spec
 from omnidex_drake.hardware.hil import json_safe
 from omnidex_drake.hardware.inspire_registers import InspireCodec
@@ -101,6 +102,9 @@ class HardwareGraspOutcome:
     wall_time_s: float
     real_time_factor: float
     files: dict[str, str] = dc.field(default_factory=dict)
+    # With ``rehearse``: what the plan's rehearsal in simulation did ("held (lift ...)");
+    # "" when it was not rehearsed.
+    rehearsal: str = ""
 
     def summary_lines(self) -> list[str]:
         """A short human-readable summary."""
@@ -135,10 +139,13 @@ def run_hardware_grasp(
     X_WO_planned: RigidTransform | None = None,
     progress: bool = False,
     simulate_devices: bool = False,
+    rehearse: bool = False,
 ) -> HardwareGraspOutcome:
     """Executes ``grasp`` on the scenario's hardware station (module docstring); with
     ``simulate_devices`` on its pure-simulation twin instead (``station/emulated_station.py``:
-    the emulators' device models in sim time, no links, not in real time).
+    the emulators' device models in sim time, no links, not in real time). With
+    ``rehearse`` the plan is first simulated with the object's model at ``X_WO_planned``
+    (``rehearsal.rehearse_plan``) and the devices get no motion unless it held the object.
 
     Raises:
         GraspInputError: a grasp that does not fit the scenario (before anything opens).
@@ -172,8 +179,17 @@ def run_hardware_grasp(
         emulated = [
             k for k, d in bare.drivers.items() if simulate_devices or getattr(d, "emulate", False)
         ]
-        if plan.motion is None:
+        rehearsal = None
+        if rehearse and plan.motion is not None:
+            rehearsal = rehearse_plan(
+                plan=plan, grasp=grasp, config=config, X_WO_believed=X_WO_planned
+            )
+        if plan.motion is None or (rehearsal is not None and not rehearsal.held):
             outcome = _no_motion(plan=plan, spec=spec, station=station, emulated=emulated)
+            if rehearsal is not None:
+                outcome.failure = f"rehearsal did not hold the object: {rehearsal.summary()}"
+                outcome.final_phase = "NOT_STARTED"
+                outcome.phase_times_s = {}
         else:
             outcome = _execute(
                 plan=plan,
@@ -184,6 +200,8 @@ def run_hardware_grasp(
                 out_dir=out_dir,
                 progress=progress,
             )
+    if rehearsal is not None:
+        outcome.rehearsal = rehearsal.summary()
     if out_dir is not None:
         Path(out_dir).mkdir(parents=True, exist_ok=True)
         outcome.files["outcome"] = "outcome.json"

@@ -22,12 +22,18 @@ paper's models (DESIGN.md, "Data flow of one grasp"):
    (``transfer=False``: the paper's "w/o transfer" ablation, the hand taken as if the generated
    image were the real one);
 8. **retarget**: the robot grasp and its pre-grasp and squeeze poses (``retarget``);
-9. **execute**: the arm plans with the perceived object pose, X_WH = X_WC · X_CO · X_OH, and
-   the force-aware execution runs on the simulated station (``grasp_episode.run_grasp``).
+9. **rehearse**: the arm plans with the perceived object pose, X_WH = X_WC · X_CO · X_OH, and
+   the planned episode is simulated on the scene as the robot believes it, the object's model
+   at that pose (``rehearsal.rehearse``; ``rehearsals`` 0 skips this stage, the paper's
+   method);
+10. **execute**: the force-aware execution of a grasp whose rehearsal held runs on the
+   simulated station (``grasp_episode.execute_plan``; unrehearsed: ``run_grasp``).
 
 A grasp candidate that retargeting or the arm's IK rejects gives way to the source's next one
 (``max_candidates``); with ``rank_candidates`` > 1 the checked candidates are gathered and
-the one whose thumb opposes the fingers best runs first. ``run_job`` writes ``outcome.json``
+the one whose thumb opposes the fingers best runs first; a rehearsal that does not hold the
+object passes the turn to the next, and where none of ``rehearsals`` holds, the first
+rehearsed grasp runs. ``run_job`` writes ``outcome.json``
 (the ``JobReport``), ``summary.md``, ``observation.png``, ``forces.png``, ``joints.png`` and
 ``recording.html`` into ``out_dir``.
 Errors in the request (an unknown object or part, a point outside the image, an empty mask, a

@@ -8,6 +8,8 @@ episode's scenario whose target object stands at the perceived pose instead of t
 — the scene as the robot believes it to be. The job (``pipeline.run_job``,
 ``JobConfig.rehearsals``) executes only a grasp whose rehearsal held the object and otherwise
 goes on to its next candidate; where none holds, the first rehearsed grasp runs anyway.
+``omnidex grasp --hardware --rehearse`` (``hardware_grasp.run_hardware_grasp``) moves the
+robot only after the plan, made from the arm's measured joints, held in its rehearsal.
 
 The believed scene has nothing the planner lacks: the object's true pose and the observation's
 depth noise stay with the station. The other objects stand where the scenario puts them, as
@@ -70,6 +72,24 @@ def believed_plan(*, plan: EpisodePlan, X_WO_believed: RigidTransform) -> Episod
     return dc.replace(plan, scenario=s, X_WO=X, base=base)
 
 
+def rehearse_plan(
+    *,
+    plan: EpisodePlan,
+    grasp: RobotGrasp,
+    config: GraspRunConfig,
+    X_WO_believed: RigidTransform | None = None,
+) -> Rehearsal:
+    """Simulates ``plan`` (``plan_episode``'s, with the same ``grasp`` and ``config``) on the
+    scene with the target object at ``X_WO_believed`` (default: where the plan's scenario
+    has it); a plan without motion gives its failed outcome at once."""
+    believed = believed_plan(
+        plan=plan, X_WO_believed=plan.X_WO if X_WO_believed is None else X_WO_believed
+    )
+    # the verdict is all a rehearsal gives: no tail after a failure, no pushes after the hold
+    quick = dc.replace(config, failure_tail=0.0, disturbance=False)
+    return Rehearsal(plan=plan, outcome=execute_plan(plan=believed, grasp=grasp, config=quick))
+
+
 def rehearse(
     *,
     scenario: Scenario,
@@ -80,9 +100,4 @@ def rehearse(
     """Plans ``grasp`` on ``scenario`` with the object at ``X_WO_planned`` (default: the true
     pose) and simulates the plan on the believed scene (module docstring)."""
     plan = plan_episode(scenario=scenario, grasp=grasp, config=config, X_WO_planned=X_WO_planned)
-    believed = believed_plan(
-        plan=plan, X_WO_believed=plan.X_WO if X_WO_planned is None else X_WO_planned
-    )
-    # the verdict is all a rehearsal gives: no tail after a failure, no pushes after the hold
-    quick = dc.replace(config, failure_tail=0.0, disturbance=False)
-    return Rehearsal(plan=plan, outcome=execute_plan(plan=believed, grasp=grasp, config=quick))
+    return rehearse_plan(plan=plan, grasp=grasp, config=config, X_WO_believed=X_WO_planned)
