@@ -259,6 +259,9 @@ def test_the_writers_make_csv_markdown_and_plots_that_read_back_alike(tmp_path):
     assert "| inspire | OmniDexGrasp | 50.0 | 3.00 | 100.0 | 4.20 | 75.0 | 3.60 | 3 |" in md
     assert "6 trials, 2 successes, 1 ended in an error" in md
     assert "Wall time 1.5 min" in md and "up to 3 cm, 20°" in md
+    assert "Rehearsals: up to 20 grasps per trial" in md
+    report.write_results(rows=ROWS, out_dir=tmp_path / "off", config=EvalConfig(rehearsals=0))
+    assert "Rehearsals off (the paper's method" in (tmp_path / "off" / "results.md").read_text()
 
 
 def test_a_trial_that_raises_becomes_an_error_row(tmp_path):

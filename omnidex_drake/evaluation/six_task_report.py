@@ -317,6 +317,12 @@ def write_results(*, rows: Sequence[dict], out_dir: Path, config=None, wall_s: f
             )
             + f"; depth noise × {config.depth_noise_scale:g}."
         )
+        notes.append(
+            f"Rehearsals: up to {config.rehearsals} grasps per trial simulated on the believed "
+            "scene before one runs (evaluation/rehearsal.py)."
+            if config.rehearsals
+            else "Rehearsals off (the paper's method: the first ranked grasp IK accepts runs)."
+        )
     if wall_s:
         notes.append(f"Wall time {wall_s / 60:.1f} min.")
     files = {
