@@ -200,7 +200,10 @@ class JobConfig:
     # perceived pose) before the real execution. A grasp whose rehearsal does not hold the
     # object gives way to the next; when none of them holds, the first rehearsed grasp runs.
     # 0: off, the paper's method (the first ranked grasp that IK accepts runs). A rehearsal
-    # costs one simulated episode, 1.5-9 s on this project's 2-core VM (2026-12-24).
+    # costs the arm's plan and one simulated episode: median 3.2 s, 90 % under 7 s, on this
+    # project's 2-core VM (205 rehearsals of the six-task evaluation, 2026-12-24). At 20 the
+    # six-task evaluation's full method held 31 of 72 against 25 at 0, gaining six trials and
+    # losing none (2026-12-24, diagrams/eval_history.md).
     rehearsals: int = 20
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
