@@ -178,19 +178,15 @@ def test_a_negative_number_of_rehearsals_is_refused(tmp_path):
         run_job(config=JobConfig(rehearsals=-1), out_dir=tmp_path)
 
 
-def test_the_cli_refuses_a_negative_number_of_rehearsals(tmp_path, capsys):
+def test_the_cli_refuses_a_negative_number_of_rehearsals(tmp_path, capsys, monkeypatch):
     import sys
 
     from omnidex_drake.cli import main
     from omnidex_drake.evaluation.six_tasks import EvalConfig
 
-    argv = sys.argv
-    sys.argv = ["omnidex", "run", "--rehearsals=-1", "--out", str(tmp_path)]
-    try:
-        with pytest.raises(SystemExit) as e:
-            main()
-    finally:
-        sys.argv = argv
+    monkeypatch.setattr(sys, "argv", ["omnidex", "run", "--rehearsals=-1", "--out", str(tmp_path)])
+    with pytest.raises(SystemExit) as e:
+        main()
     assert e.value.code == 2
     captured = capsys.readouterr()
     assert "rehearsals must be 0 or more, got -1" in captured.out + captured.err
