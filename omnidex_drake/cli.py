@@ -316,12 +316,25 @@ def grasp(
             "robot only if that held the object."
         ),
     ] = False,
+    firmer: Annotated[
+        bool,
+        typer.Option(
+            help="--rehearse: repeat a rehearsal that dropped the object or let it slip at 2x "
+            "and 4x the target force's safety factor (under the hand's ceiling and the "
+            "object's fragility limit) and run at the first that held."
+        ),
+    ] = False,
 ) -> None:
     """Execute a robot grasp in simulation (or --hardware on the drivers): approach, close
     under force control, lift, hold."""
     if hardware:
         _hardware_grasp(
-            grasp_file=grasp_file, out=out, scenario=scenario, force=force, rehearse=rehearse
+            grasp_file=grasp_file,
+            out=out,
+            scenario=scenario,
+            force=force,
+            rehearse=rehearse,
+            firmer=firmer,
         )
         return
     from pydrake.common.schema import Transform
@@ -392,10 +405,17 @@ def _report_outcome(outcome, out: Path) -> None:
 
 
 def _hardware_grasp(
-    *, grasp_file: Path, out: Path, scenario: Path | None, force: bool, rehearse: bool
+    *,
+    grasp_file: Path,
+    out: Path,
+    scenario: Path | None,
+    force: bool,
+    rehearse: bool,
+    firmer: bool,
 ) -> None:
     from omnidex_drake.evaluation.grasp_episode import GraspRunConfig
     from omnidex_drake.evaluation.hardware_grasp import HARDWARE_RUN_CONFIG, run_hardware_grasp
+    from omnidex_drake.evaluation.pipeline import JobConfig
     from omnidex_drake.retarget.robot_grasp import RobotGrasp
 
     if scenario is None:
@@ -403,6 +423,10 @@ def _hardware_grasp(
     robot_grasp = RobotGrasp.load(grasp_file)
     s = load_scenario(filename=scenario)
     config = GraspRunConfig(**{**HARDWARE_RUN_CONFIG, "force_feedback": force})
+    if firmer and not rehearse:
+        raise ScenarioError("--firmer makes a rehearsal firmer: it needs --rehearse")
+    # the job's default multipliers (pipeline.JobConfig.firmer_factors)
+    factors = JobConfig().firmer_factors if firmer else []
     outcome = run_hardware_grasp(
         scenario=s,
         grasp=robot_grasp,
@@ -410,6 +434,7 @@ def _hardware_grasp(
         out_dir=out,
         progress=True,
         rehearse=rehearse,
+        firmer_factors=factors,
     )
     moved = outcome.final_phase != "NOT_STARTED"  # a failed rehearsal moves nothing
     if moved and all(getattr(d, "emulate", False) for d in s.drivers.values()):
@@ -419,8 +444,14 @@ def _hardware_grasp(
         from omnidex_drake.evaluation.hardware_grasp import compare_with_device_simulation
         from omnidex_drake.hardware.hil import json_safe
 
+        # rehearsed the same way, so that it runs at the same target force
         sim = run_hardware_grasp(
-            scenario=s, grasp=robot_grasp, config=config, simulate_devices=True
+            scenario=s,
+            grasp=robot_grasp,
+            config=config,
+            simulate_devices=True,
+            rehearse=rehearse,
+            firmer_factors=factors,
         )
         match = compare_with_device_simulation(hardware=outcome, simulation=sim, scenario=s)
         (out / "device_simulation.json").write_text(
@@ -559,6 +590,13 @@ def run(
             "(0: off, the paper's method)."
         ),
     ] = 20,
+    firmer: Annotated[
+        bool,
+        typer.Option(
+            help="Repeat a force-aware rehearsal that dropped the object or let it slip with a "
+            "firmer target force (--no-firmer: off)."
+        ),
+    ] = True,
     recording: Annotated[bool, typer.Option(help="Write the Meshcat recording.html.")] = True,
 ) -> None:
     """The main job: prompt + RGB-D observation → human grasp → perception → transfer →
@@ -581,6 +619,8 @@ def run(
         seed=seed,
         rehearsals=rehearsals,
     )
+    if not firmer:
+        config.firmer_factors = []
     config.source.hallucination.enabled = hallucinate
     config.source.hallucination.seed = seed
     meshcat = None
@@ -643,6 +683,13 @@ def evaluate(
             "(0: off, the paper's method)."
         ),
     ] = 20,
+    firmer: Annotated[
+        bool,
+        typer.Option(
+            help="Repeat a force-aware rehearsal that dropped the object or let it slip with a "
+            "firmer target force (--no-firmer: off)."
+        ),
+    ] = True,
     quick: Annotated[
         bool,
         typer.Option(help="A representative subset: the first trial of each task, one hand."),
@@ -678,6 +725,8 @@ def evaluate(
         quick=quick,
         rehearsals=rehearsals,
     )
+    if not firmer:
+        config.firmer_factors = []
     if hands:
         config.hands = hands
     elif quick:

@@ -1,7 +1,9 @@
 """Rehearsal (``evaluation/rehearsal.py``): the believed scene moves only the target object;
 a rehearsal on the true pose predicts the execution; a rehearsal cannot see a wrong belief;
 the main job executes the first rehearsed grasp that held, the first rehearsed one when none
-did, and never rehearses with ``rehearsals`` 0."""
+did, and never rehearses with ``rehearsals`` 0; a firmer rehearsal raises the target force
+under the hand's ceiling and a fragile object's limit, and the grasp runs at the force that
+held."""
 
 import dataclasses as dc
 from types import SimpleNamespace
@@ -11,11 +13,24 @@ import pytest
 from pydrake.math import RigidTransform
 
 from omnidex_drake.evaluation import pipeline
-from omnidex_drake.evaluation.grasp_episode import GraspRunConfig, execute_plan, plan_episode
+from omnidex_drake.evaluation import rehearsal as rehearsal_module
+from omnidex_drake.evaluation.grasp_episode import (
+    EpisodePlan,
+    GraspRunConfig,
+    execute_plan,
+    plan_episode,
+    target_forces,
+)
 from omnidex_drake.evaluation.outcome import GraspOutcome
 from omnidex_drake.evaluation.pipeline import JobConfig, JobInputError, job_scenario, run_job
-from omnidex_drake.evaluation.rehearsal import Rehearsal, believed_plan, rehearse
+from omnidex_drake.evaluation.rehearsal import (
+    Rehearsal,
+    believed_plan,
+    rehearse,
+    rehearse_firmer,
+)
 from omnidex_drake.evaluation.station_grasp import demo_scenario, station_grasp
+from omnidex_drake.objects import load_object_spec
 from omnidex_drake.systems import SequencerConfig
 
 SHORT = GraspRunConfig(close_time=0.6, sequencer=SequencerConfig(hold_time=0.3))
@@ -111,28 +126,61 @@ def _outcome(success: bool, failure: str = "") -> GraspOutcome:
     )
 
 
-def _job(monkeypatch, tmp_path, *, held: list[bool], rehearsals: int = 20):
+def _job(
+    monkeypatch,
+    tmp_path,
+    *,
+    held: list[bool],
+    rehearsals: int = 20,
+    firmer: list[bool] | None = None,
+    configs: list | None = None,
+):
     """Runs the default job with rehearsals whose verdicts are ``held`` in turn (False once
-    they run out) and executions that succeed; returns the report and the grasps rehearsed
-    and executed, in order."""
-    rehearsed, executed = [], []
+    they run out) and executions that succeed; with ``firmer``, the firmer rehearsals'
+    verdicts in turn (off without). Returns the report and the grasps rehearsed and executed,
+    in order; ``configs`` collects the execution settings each execution ran with."""
+    rehearsed, executed, firmed = [], [], []
 
-    def fake_rehearse(*, grasp, **_):
+    def fake_rehearse(*, grasp, config, **_):
         ok = held[len(rehearsed)] if len(rehearsed) < len(held) else False
         rehearsed.append(grasp)
         plan = SimpleNamespace(motion=object())
-        return Rehearsal(plan=plan, outcome=_outcome(ok, "" if ok else "failed_dropped"))
+        outcome = _outcome(ok, "" if ok else "failed_dropped")
+        return Rehearsal(plan=plan, outcome=outcome, config=config)
 
-    def fake_execute(*, plan, grasp, **_):
+    def fake_firmer(*, rehearsal, factors, log, **_):
+        ok = firmer[len(firmed)] if len(firmed) < len(firmer) else False
+        firmed.append(factors)
+        config = dc.replace(
+            rehearsal.config,
+            target_force=dc.replace(rehearsal.config.target_force, safety_factor=6.0),
+        )
+        firm = Rehearsal(
+            plan=rehearsal.plan,
+            outcome=_outcome(ok, "" if ok else "failed_dropped"),
+            config=config,
+            firmer_by=2.0,
+        )
+        log(firm.summary())
+        return firm if ok else dc.replace(rehearsal, firmer_failed=[firm.summary()])
+
+    def fake_execute(*, plan, grasp, config, **_):
         executed.append(grasp)
+        if configs is not None:
+            configs.append(config)
         return _outcome(True)
 
     monkeypatch.setattr(pipeline, "rehearse", fake_rehearse)
+    monkeypatch.setattr(pipeline, "rehearse_firmer", fake_firmer)
     monkeypatch.setattr(pipeline, "execute_plan", fake_execute)
     monkeypatch.setattr(
         pipeline, "run_grasp", lambda **_: pytest.fail("an unrehearsed grasp was executed")
     )
-    config = JobConfig(max_candidates=5, rehearsals=rehearsals)
+    config = JobConfig(
+        max_candidates=5,
+        rehearsals=rehearsals,
+        firmer_factors=[2.0, 4.0] if firmer is not None else [],
+    )
     return run_job(config=config, out_dir=tmp_path), rehearsed, executed
 
 
@@ -272,3 +320,187 @@ def test_cli_hardware_grasp_with_rehearse_refuses_a_grasp_that_drops(retargeted_
     assert outcome["failure"].startswith("rehearsal did not hold the object")
     assert outcome["final_phase"] == "NOT_STARTED" and outcome["commands_beyond_limits"] == 0
     assert not (out / "device_simulation.json").exists()
+
+
+def test_the_job_runs_a_grasp_at_the_firmer_force_that_held(monkeypatch, tmp_path):
+    configs = []
+    report, rehearsed, executed = _job(
+        monkeypatch, tmp_path, held=[], firmer=[False, True], configs=configs
+    )
+    assert len(rehearsed) == 2 and executed == [rehearsed[1]]
+    assert configs[0].target_force.safety_factor == 6.0  # the firmer rehearsal's settings
+    assert report.success and "at 2x the safety factor" in report.rehearsal
+    (first,) = [r for r in report.rejected_candidates if ": rehearsed: " in r]
+    assert "; firmer: failed_dropped" in first and "at 2x the safety factor" in first
+    assert any(k.startswith("rehearse_0_firmer_0") for k in report.timings_s)
+
+
+def test_when_no_firmer_rehearsal_holds_the_first_grasp_runs_as_planned(monkeypatch, tmp_path):
+    configs = []
+    report, rehearsed, executed = _job(monkeypatch, tmp_path, held=[], firmer=[], configs=configs)
+    assert executed == [rehearsed[0]]
+    assert configs[0].target_force.safety_factor == GraspRunConfig().target_force.safety_factor
+    assert report.rehearsal.startswith("failed_dropped") and "2x" not in report.rehearsal
+
+
+@pytest.mark.parametrize("factors", [[1.0], [2.0, float("nan")], [0.5]])
+def test_firmer_factors_that_do_not_raise_the_force_are_refused(factors, tmp_path):
+    from omnidex_drake.evaluation.six_tasks import EvalConfig
+
+    with pytest.raises(JobInputError, match="firmer_factors must each exceed 1"):
+        run_job(config=JobConfig(firmer_factors=factors), out_dir=tmp_path)
+    with pytest.raises(ValueError, match="firmer_factors must each exceed 1"):
+        EvalConfig(firmer_factors=factors).validate()
+    r = Rehearsal(plan=None, outcome=_outcome(False, "failed_dropped"), config=GraspRunConfig())
+    with pytest.raises(ValueError, match="factors must each exceed 1"):
+        rehearse_firmer(rehearsal=r, grasp=None, factors=factors)
+
+
+def test_firmer_factors_round_trip_the_job_yaml():
+    from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
+
+    config = dc.replace(JobConfig(), firmer_factors=[1.5, 3.0])
+    back = yaml_load_typed(schema=JobConfig, data=yaml_dump_typed(config, schema=JobConfig))
+    assert back.firmer_factors == [1.5, 3.0]
+    assert JobConfig().firmer_factors == [2.0, 4.0]
+
+
+def _planned(grasp, object_name: str, config: GraspRunConfig) -> EpisodePlan:
+    """A plan of ``grasp`` on ``object_name`` without a scenario (for the force arithmetic)."""
+    spec = load_object_spec(object_name)
+    forces = target_forces(grasp=grasp, config=config, object_spec=spec)
+    return EpisodePlan(
+        scenario=None,
+        X_WO=RigidTransform(),
+        motion=object(),
+        failure="",
+        forces=forces,
+        base={"target_force_N": forces},
+        obj_spec=spec,
+    )
+
+
+def _firmer_calls(monkeypatch, *, held: bool = False) -> list[dict[str, float]]:
+    """Replaces the rehearsal's simulation: each firmer rehearsal ``held`` or dropped; returns
+    the target forces each was run with."""
+    calls = []
+
+    def fake(*, plan, config, **_):
+        calls.append(plan.forces)
+        o = _outcome(held, "" if held else "failed_dropped")
+        o.target_force_N = plan.forces
+        return Rehearsal(plan=plan, outcome=o, config=config)
+
+    monkeypatch.setattr(rehearsal_module, "rehearse_plan", fake)
+    return calls
+
+
+def test_a_firmer_rehearsal_skips_factors_the_hands_ceiling_caps(monkeypatch, inspire_can):
+    """The can's default F_target on the Inspire is 5.1 N; at 2x the safety factor it reaches
+    the 10 N ceiling, so 4x would press no harder and is not rehearsed."""
+    _, g = inspire_can
+    calls = _firmer_calls(monkeypatch)
+    plan = _planned(g, "can", GraspRunConfig())
+    r = Rehearsal(plan=plan, outcome=_outcome(False, "failed_dropped"), config=GraspRunConfig())
+    back = rehearse_firmer(rehearsal=r, grasp=g, factors=[2.0, 4.0])
+    assert len(calls) == 1 and set(calls[0].values()) == {10.0}
+    assert 5.0 < max(plan.forces.values()) < 6.0  # the planned forces are untouched
+    assert back.plan is plan and not back.held
+    assert len(back.firmer_failed) == 1 and "at 2x the safety factor" in back.firmer_failed[0]
+
+
+def test_a_fragile_objects_limit_caps_the_firmer_rehearsals(monkeypatch, inspire_can):
+    """The paper cup's F_target is capped by its 3 N limit shared among four fingers, so no
+    firmer rehearsal is run: the fragility cap stays the ceiling of every rehearsal."""
+    _, g = inspire_can
+    calls = _firmer_calls(monkeypatch, held=True)
+    plan = _planned(g, "paper_cup", GraspRunConfig())
+    assert max(plan.forces.values()) == pytest.approx(0.5 * 3.0 / 4)
+    r = Rehearsal(plan=plan, outcome=_outcome(False, "slipped"), config=GraspRunConfig())
+    assert rehearse_firmer(rehearsal=r, grasp=g, factors=[2.0, 4.0, 8.0]).plan is plan
+    assert calls == []
+
+
+@pytest.mark.parametrize(
+    "failure, success, force_feedback, motion",
+    [
+        ("failed_no_contact", False, True, True),  # never touched: force cannot mend it
+        ("damage", False, True, True),  # too hard already
+        ("", True, True, True),  # held
+        ("failed_dropped", False, False, True),  # open-loop: no target force to raise
+        ("failed_dropped", False, True, False),  # no motion
+    ],
+)
+def test_firmer_rehearsals_leave_alone_what_force_cannot_mend(
+    monkeypatch, inspire_can, failure, success, force_feedback, motion
+):
+    _, g = inspire_can
+    calls = _firmer_calls(monkeypatch, held=True)
+    config = GraspRunConfig(force_feedback=force_feedback)
+    plan = _planned(g, "can", config)
+    if not motion:
+        plan = dc.replace(plan, motion=None)
+    r = Rehearsal(plan=plan, outcome=_outcome(success, failure), config=config)
+    assert rehearse_firmer(rehearsal=r, grasp=g, factors=[2.0]) is r
+    assert calls == []
+
+
+def test_a_firmer_rehearsal_holds_what_the_planned_force_dropped(retargeted_can):
+    """The retargeted Inspire can grasp at the hardware settings (a locked finger holds where
+    its force was read, 2.4 s closing) drops the can at the planned 5.1 N; at twice the safety
+    factor (F_target at the 10 N ceiling) the rehearsal holds it, and so does the execution
+    of that plan."""
+    from omnidex_drake.evaluation.hardware_grasp import HARDWARE_RUN_CONFIG
+
+    s = demo_scenario("inspire", "can")
+    config = GraspRunConfig(**HARDWARE_RUN_CONFIG)
+    r = rehearse(scenario=s, grasp=retargeted_can, config=config)
+    assert r.outcome.failure == "failed_dropped"
+    lines = []
+    firm = rehearse_firmer(rehearsal=r, grasp=retargeted_can, factors=[2.0, 4.0], log=lines.append)
+    assert firm.held and firm.firmer_by == 2.0 and firm.firmer_failed == []
+    assert lines == [firm.summary()] and "F_target up to 10.0 N" in firm.summary()
+    assert set(firm.plan.forces.values()) == {10.0}
+    assert firm.plan.base["target_force_N"] == firm.plan.forces
+    assert firm.plan.motion is r.plan.motion  # the same arm motion, a firmer grip
+    assert firm.config.target_force.safety_factor == 2 * config.target_force.safety_factor
+    assert max(r.plan.forces.values()) < 6.0
+    real = execute_plan(plan=firm.plan, grasp=retargeted_can, config=firm.config)
+    assert real.success and real.target_force_N == firm.plan.forces
+
+
+def test_a_hardware_grasp_runs_at_the_firmer_force_its_rehearsal_found(retargeted_can):
+    """At the hardware settings the planned force's rehearsal drops the can (the test above);
+    with ``firmer_factors`` the devices' simulation runs the plan at the force that held."""
+    from omnidex_drake.evaluation.hardware_grasp import HARDWARE_RUN_CONFIG, run_hardware_grasp
+    from tests.test_hardware_station import _emulated
+
+    ran = run_hardware_grasp(
+        scenario=_emulated(demo_scenario("inspire", "can")),
+        grasp=retargeted_can,
+        config=GraspRunConfig(**HARDWARE_RUN_CONFIG),
+        simulate_devices=True,
+        rehearse=True,
+        firmer_factors=[2.0, 4.0],
+    )
+    assert ran.rehearsal.startswith("held") and "at 2x the safety factor" in ran.rehearsal
+    assert ran.final_phase != "NOT_STARTED" and "CLOSE" in ran.phase_times_s
+    assert set(ran.target_force_N.values()) == {10.0}
+
+
+def test_cli_firmer_needs_rehearse(retargeted_can, tmp_path, capsys, monkeypatch):
+    import sys
+    from pathlib import Path
+
+    from omnidex_drake.cli import main
+
+    path = tmp_path / "can.json"
+    retargeted_can.save(path)
+    hil = Path(__file__).parents[1] / "diagrams" / "scenarios" / "hil.yaml"
+    argv = ["omnidex", "grasp", "--hardware", "--firmer", "--scenario", str(hil)]
+    monkeypatch.setattr(sys, "argv", [*argv, "--grasp", str(path), "--out", str(tmp_path)])
+    with pytest.raises(SystemExit) as e:
+        main()
+    assert e.value.code == 2
+    captured = capsys.readouterr()
+    assert "--firmer makes a rehearsal firmer: it needs --rehearse" in captured.err + captured.out

@@ -24,6 +24,7 @@ import gc
 import json
 import math
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -39,7 +40,7 @@ from omnidex_drake.evaluation.grasp_episode import (
     plan_episode,
     preshape_schedule,
 )
-from omnidex_drake.evaluation.rehearsal import rehearse_plan
+from omnidex_drake.evaluation.rehearsal import rehearse_firmer, rehearse_plan
 from omnidex_drake.hands import load_hand_spec
 from omnidex_drake.hardware.hil import json_safe
 from omnidex_drake.hardware.inspire_registers import InspireCodec
@@ -140,12 +141,17 @@ def run_hardware_grasp(
     progress: bool = False,
     simulate_devices: bool = False,
     rehearse: bool = False,
+    firmer_factors: Sequence[float] = (),
 ) -> HardwareGraspOutcome:
     """Executes ``grasp`` on the scenario's hardware station (module docstring); with
     ``simulate_devices`` on its pure-simulation twin instead (``station/emulated_station.py``:
     the emulators' device models in sim time, no links, not in real time). With
     ``rehearse`` the plan is first simulated with the object's model at ``X_WO_planned``
-    (``rehearsal.rehearse_plan``) and the devices get no motion unless it held the object.
+    (``rehearsal.rehearse_plan``) and the devices get no motion unless it held the object;
+    with ``firmer_factors`` as well, a rehearsal that dropped the object or let it slip is
+    repeated with the target force's safety factor times each in turn
+    (``rehearsal.rehearse_firmer``; F_target stays under the hand's ceiling and a fragile
+    object's limit) and the devices run the plan at the first force that held.
 
     Raises:
         GraspInputError: a grasp that does not fit the scenario (before anything opens).
@@ -184,6 +190,15 @@ def run_hardware_grasp(
             rehearsal = rehearse_plan(
                 plan=plan, grasp=grasp, config=config, X_WO_believed=X_WO_planned
             )
+            if firmer_factors:
+                rehearsal = rehearse_firmer(
+                    rehearsal=rehearsal,
+                    grasp=grasp,
+                    factors=list(firmer_factors),
+                    X_WO_believed=X_WO_planned,
+                )
+            if rehearsal.held:  # the plan and settings that held, firmer ones included
+                plan, config = rehearsal.plan, rehearsal.config
         if plan.motion is None or (rehearsal is not None and not rehearsal.held):
             outcome = _no_motion(plan=plan, spec=spec, station=station, emulated=emulated)
             if rehearsal is not None:

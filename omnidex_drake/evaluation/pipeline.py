@@ -25,9 +25,11 @@ paper's models (DESIGN.md, "Data flow of one grasp"):
 9. **rehearse**: the arm plans with the perceived object pose, X_WH = X_WC · X_CO · X_OH, and
    the planned episode is simulated on the scene as the robot believes it, the object's model
    at that pose (``rehearsal.rehearse``; ``rehearsals`` 0 skips this stage, the paper's
-   method);
+   method); one that dropped the object or let it slip is repeated with a firmer target
+   force (``rehearsal.rehearse_firmer``, ``firmer_factors``);
 10. **execute**: the force-aware execution of a grasp whose rehearsal held runs on the
-   simulated station (``grasp_episode.execute_plan``; unrehearsed: ``run_grasp``).
+   simulated station, at the target force that held (``grasp_episode.execute_plan``;
+   unrehearsed: ``run_grasp``).
 
 A grasp candidate that retargeting or the arm's IK rejects gives way to the source's next one
 (``max_candidates``); with ``rank_candidates`` > 1 the checked candidates are gathered and
@@ -41,6 +43,7 @@ demo without a hand) raise ``JobInputError`` before anything runs.
 """
 
 import dataclasses as dc
+import itertools
 import json
 import time
 from pathlib import Path
@@ -57,7 +60,7 @@ from omnidex_drake.evaluation.grasp_episode import (
     target_forces,
 )
 from omnidex_drake.evaluation.outcome import GraspOutcome
-from omnidex_drake.evaluation.rehearsal import Rehearsal, rehearse
+from omnidex_drake.evaluation.rehearsal import Rehearsal, rehearse, rehearse_firmer
 from omnidex_drake.generation.human_grasp_source import (
     GraspSourceError,
     NoGraspError,
@@ -205,6 +208,13 @@ class JobConfig:
     # six-task evaluation's full method held 31 of 72 against 25 at 0, gaining six trials and
     # losing none (2026-12-24, diagrams/eval_history.md).
     rehearsals: int = 20
+    # A force-aware rehearsal that drops the object or lets it slip is repeated with the
+    # target force's safety factor (execution.target_force) times each of these in turn,
+    # F_target still capped by the hand's ceiling and a fragile object's limit
+    # (rehearsal.rehearse_firmer); the grasp then runs at the first force that held. Empty:
+    # off. A multiplier whose capped F_target is no higher than one tried is skipped (the
+    # Leap's 3 N ceiling caps most objects' default already).
+    firmer_factors: list[float] = dc.field(default_factory=lambda: [2.0, 4.0])
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
     # The execution (planning, controller, sequencer, target force).
@@ -359,6 +369,8 @@ def run_job(
             raise JobInputError(f"{name} must be at least 1, got {getattr(config, name)}")
     if config.rehearsals < 0:
         raise JobInputError(f"rehearsals must be 0 or more, got {config.rehearsals}")
+    if not all(np.isfinite(f) and f > 1.0 for f in config.firmer_factors):
+        raise JobInputError(f"firmer_factors must each exceed 1, got {list(config.firmer_factors)}")
     load_hand_spec(config.hand)  # an unknown hand fails here, naming the known ones
     object_model, mesh_path = _object_model(config, out)
     spec = load_object_spec(object_model)
@@ -497,7 +509,7 @@ def run_job(
         result = execute_plan(
             plan=r.plan,
             grasp=grasp,
-            config=run_config,
+            config=r.config or run_config,
             out_dir=out,
             meshcat=meshcat,
             progress=progress,
@@ -517,9 +529,19 @@ def run_job(
             return None
         rehearsed[0] += 1
         lap(f"rehearse_{k}", r.summary())
+        if not r.held and config.firmer_factors:
+            firmer = itertools.count()
+            r = rehearse_firmer(
+                rehearsal=r,
+                grasp=grasp,
+                factors=config.firmer_factors,
+                X_WO_believed=X_WO_planned,
+                log=lambda line: lap(f"rehearse_{k}_firmer_{next(firmer)}", line),
+            )
         if r.held:
             return execute_rehearsed(r, grasp, description, error)
-        rejected.append(f"{description}: rehearsed: {r.summary()}")
+        firmer_failed = "".join(f"; firmer: {line}" for line in r.firmer_failed)
+        rejected.append(f"{description}: rehearsed: {r.summary()}{firmer_failed}")
         unheld.append((r, grasp, description, error))
         return None
 

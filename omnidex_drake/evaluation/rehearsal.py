@@ -11,6 +11,12 @@ goes on to its next candidate; where none holds, the first rehearsed grasp runs 
 ``omnidex grasp --hardware --rehearse`` (``hardware_grasp.run_hardware_grasp``) moves the
 robot only after the plan, made from the arm's measured joints, held in its rehearsal.
 
+A force-aware rehearsal that drops the object or lets it slip out of the palm can be repeated
+firmer (``rehearse_firmer``): the same plan with the target force's safety factor raised by
+each of a few multipliers in turn, F_target still capped by the hand's force ceiling and a
+fragile object's limit, until one holds. The grasp then runs at the force that held, found
+before the robot moves: the model-based stand-in for the paper's language-model force.
+
 The believed scene has nothing the planner lacks: the object's true pose and the observation's
 depth noise stay with the station. The other objects stand where the scenario puts them, as
 they do in the planning plant's collision model (``planning.PlanningPlant``). In this
@@ -22,6 +28,7 @@ hardware, whose friction, masses and finger forces the model only approximates.
 import copy
 import dataclasses as dc
 
+import numpy as np
 from pydrake.common.schema import Transform
 from pydrake.math import RigidTransform
 
@@ -30,6 +37,7 @@ from omnidex_drake.evaluation.grasp_episode import (
     GraspRunConfig,
     execute_plan,
     plan_episode,
+    target_forces,
 )
 from omnidex_drake.evaluation.outcome import GraspOutcome
 from omnidex_drake.perception.transfer import as_rigid_transform
@@ -45,16 +53,36 @@ class Rehearsal:
     plan: EpisodePlan
     # The rehearsal's outcome; an infeasible plan's failed outcome when there is no motion.
     outcome: GraspOutcome
+    # The execution settings the plan's target forces come from: ``execute_plan`` runs the
+    # plan with these (None: the settings it was planned with).
+    config: GraspRunConfig | None = None
+    # How many times the planned target force's safety factor this rehearsal pressed with
+    # (1: as planned; rehearse_firmer raises it).
+    firmer_by: float = 1.0
+    # The summaries of the firmer rehearsals of the same plan that did not hold.
+    firmer_failed: list[str] = dc.field(default_factory=list)
 
     @property
     def held(self) -> bool:
         return self.outcome.success
 
     def summary(self) -> str:
-        """One line: "held" or why not, with the lift and slip."""
+        """One line: "held" or why not, with the lift and slip, and how much firmer than
+        planned the grip was where a firmer rehearsal raised it."""
         o = self.outcome
         verdict = "held" if o.success else (o.failure or "failed")
-        return f"{verdict} (lift {100 * o.lift_height_m:.1f} cm, slip {1000 * o.slip_m:.0f} mm)"
+        line = f"{verdict} (lift {100 * o.lift_height_m:.1f} cm, slip {1000 * o.slip_m:.0f} mm)"
+        if self.firmer_by != 1.0:
+            line += (
+                f" at {self.firmer_by:g}x the safety factor, F_target up to "
+                f"{max(o.target_force_N.values()):.1f} N"
+            )
+        return line
+
+
+# The rehearsal failures a firmer grip can mend: the object fell out of the hand or moved in
+# it (grasp_episode's failure names). Not a grasp that never touched or one that broke it.
+FIRMER_MENDS = ("failed_dropped", "slipped")
 
 
 def believed_plan(*, plan: EpisodePlan, X_WO_believed: RigidTransform) -> EpisodePlan:
@@ -87,7 +115,61 @@ def rehearse_plan(
     )
     # the verdict is all a rehearsal gives: no tail after a failure, no pushes after the hold
     quick = dc.replace(config, failure_tail=0.0, disturbance=False)
-    return Rehearsal(plan=plan, outcome=execute_plan(plan=believed, grasp=grasp, config=quick))
+    outcome = execute_plan(plan=believed, grasp=grasp, config=quick)
+    return Rehearsal(plan=plan, outcome=outcome, config=config)
+
+
+def with_target_forces(*, plan: EpisodePlan, grasp: RobotGrasp, config: GraspRunConfig):
+    """``plan`` with the target forces ``config`` gives ``grasp`` (the motion is shared)."""
+    forces = target_forces(grasp=grasp, config=config, object_spec=plan.obj_spec)
+    return dc.replace(plan, forces=forces, base=dict(plan.base, target_force_N=forces))
+
+
+def rehearse_firmer(
+    *,
+    rehearsal: Rehearsal,
+    grasp: RobotGrasp,
+    factors: list[float],
+    X_WO_believed: RigidTransform | None = None,
+    log=None,
+) -> Rehearsal:
+    """Repeats a force-aware ``rehearsal`` that dropped the object or let it slip
+    (``FIRMER_MENDS``) with the target force's safety factor times each of ``factors`` in
+    turn, skipping a multiplier whose capped F_target is no higher than one already tried;
+    returns the first firmer rehearsal that held, else ``rehearsal`` itself with the firmer
+    ones' summaries in ``firmer_failed``. ``log``, if given, is called with each firmer summary."""
+    config = rehearsal.config
+    if config is None:
+        raise ValueError("the rehearsal has no execution settings to make firmer")
+    if not all(np.isfinite(f) and f > 1.0 for f in factors):
+        raise ValueError(f"the firmer rehearsals' factors must each exceed 1, got {factors}")
+    if (
+        rehearsal.held
+        or rehearsal.plan.motion is None
+        or not config.force_feedback
+        or rehearsal.outcome.failure not in FIRMER_MENDS
+    ):
+        return rehearsal
+    tried = [rehearsal.plan.forces]
+    failed = []
+    for factor in factors:
+        firm_force = dc.replace(
+            config.target_force, safety_factor=factor * config.target_force.safety_factor
+        )
+        firm = dc.replace(config, target_force=firm_force)
+        plan = with_target_forces(plan=rehearsal.plan, grasp=grasp, config=firm)
+        if any(all(plan.forces[f] <= t[f] + 1e-9 for f in t) for t in tried):
+            continue  # capped: no firmer than a force already rehearsed
+        tried.append(plan.forces)
+        r = rehearse_plan(plan=plan, grasp=grasp, config=firm, X_WO_believed=X_WO_believed)
+        r.firmer_by = float(factor)
+        if log is not None:
+            log(r.summary())
+        if r.held:
+            r.firmer_failed = failed
+            return r
+        failed.append(r.summary())
+    return dc.replace(rehearsal, firmer_failed=failed)
 
 
 def rehearse(

@@ -319,7 +319,14 @@ def write_results(*, rows: Sequence[dict], out_dir: Path, config=None, wall_s: f
         )
         notes.append(
             f"Rehearsals: up to {config.rehearsals} grasps per trial simulated on the believed "
-            "scene before one runs (evaluation/rehearsal.py)."
+            "scene before one runs (evaluation/rehearsal.py); "
+            + (
+                "a force-aware one that dropped or slipped repeated at "
+                + ", ".join(f"{f:g}x" for f in config.firmer_factors)
+                + " the target force's safety factor."
+                if config.firmer_factors
+                else "none repeated with a firmer target force."
+            )
             if config.rehearsals
             else "Rehearsals off (the paper's method: the first ranked grasp IK accepts runs)."
         )

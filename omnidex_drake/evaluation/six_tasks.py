@@ -38,6 +38,7 @@ writes ``results.csv`` (one row per trial, rewritten as trials finish),
 """
 
 import dataclasses as dc
+import math
 import time
 import traceback
 import zlib
@@ -223,6 +224,9 @@ class EvalConfig:
     # Grasps a job may rehearse on its model of the scene before executing one
     # (JobConfig.rehearsals; 0: off, the paper's method).
     rehearsals: int = JobConfig.rehearsals
+    # Multipliers of the target force's safety factor a dropped or slipping force-aware
+    # rehearsal is repeated with (JobConfig.firmer_factors; empty: off).
+    firmer_factors: list[float] = dc.field(default_factory=lambda: list(JobConfig().firmer_factors))
     # The execution of every trial (force_feedback is set by the variant).
     execution: GraspRunConfig = dc.field(default_factory=GraspRunConfig)
 
@@ -256,6 +260,8 @@ class EvalConfig:
             problems.append(f"processes must be at least 1, got {self.processes}")
         if self.rehearsals < 0:
             problems.append(f"rehearsals must be 0 or more, got {self.rehearsals}")
+        if not all(math.isfinite(f) and f > 1.0 for f in self.firmer_factors):
+            problems.append(f"firmer_factors must each exceed 1, got {list(self.firmer_factors)}")
         if problems:
             raise ValueError("invalid evaluation: " + "; ".join(problems))
 
@@ -337,6 +343,7 @@ def trial_job_config(*, run: TrialRun, config: EvalConfig, prompt_dir: Path) -> 
         max_candidates=config.max_candidates,
         rank_candidates=config.rank_candidates,
         rehearsals=config.rehearsals,
+        firmer_factors=list(config.firmer_factors),
         source=SourceConfig(hallucination=hallucination),
         execution=dc.replace(config.execution),
     )
