@@ -213,7 +213,10 @@ class JobConfig:
     # F_target still capped by the hand's ceiling and a fragile object's limit
     # (rehearsal.rehearse_firmer); the grasp then runs at the first force that held. Empty:
     # off. A multiplier whose capped F_target is no higher than one tried is skipped (the
-    # Leap's 3 N ceiling caps most objects' default already).
+    # Leap's 3 N ceiling caps most objects' default already). With [2, 4] the six-task
+    # evaluation's full method held 35 of 72 against 31 without them, gaining four trials and
+    # losing none; the 116 firmer rehearsals took 4.1 s each (median) in 19 of the trials
+    # (2026-12-24, diagrams/eval_history.md).
     firmer_factors: list[float] = dc.field(default_factory=lambda: [2.0, 4.0])
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
