@@ -149,6 +149,8 @@ def _job(
         return Rehearsal(plan=plan, outcome=outcome, config=config)
 
     def fake_firmer(*, rehearsal, factors, log, **_):
+        if rehearsal.held:
+            return rehearsal
         ok = firmer[len(firmed)] if len(firmed) < len(firmer) else False
         firmed.append(factors)
         config = dc.replace(
@@ -504,3 +506,37 @@ def test_cli_firmer_needs_rehearse(retargeted_can, tmp_path, capsys, monkeypatch
     assert e.value.code == 2
     captured = capsys.readouterr()
     assert "--firmer makes a rehearsal firmer: it needs --rehearse" in captured.err + captured.out
+
+
+def test_a_slip_margin_makes_a_slipping_rehearsal_firmer(monkeypatch, inspire_can):
+    """A rehearsal that held with 15 mm of slip: off by default; with a 1 cm margin it is
+    repeated firmer, and the firmer one replaces it only where it slipped less."""
+    _, g = inspire_can
+    plan = _planned(g, "can", GraspRunConfig())
+    slipping = _outcome(True)
+    slipping.slip_m = 0.015
+    r = Rehearsal(plan=plan, outcome=slipping, config=GraspRunConfig())
+    calls = _firmer_calls(monkeypatch, held=True)
+    assert rehearse_firmer(rehearsal=r, grasp=g, factors=[2.0]) is r and calls == []
+    firm = rehearse_firmer(rehearsal=r, grasp=g, factors=[2.0], slip_margin_m=0.01)
+    assert len(calls) == 1 and firm.firmer_by == 2.0  # the fake's slip is 0
+    assert rehearse_firmer(rehearsal=r, grasp=g, factors=[2.0], slip_margin_m=0.02) is r
+
+    def slips_more(*, plan, config, **_):
+        o = _outcome(True)
+        o.slip_m = 0.018
+        return Rehearsal(plan=plan, outcome=o, config=config)
+
+    monkeypatch.setattr(rehearsal_module, "rehearse_plan", slips_more)
+    kept = rehearse_firmer(rehearsal=r, grasp=g, factors=[2.0], slip_margin_m=0.01)
+    assert kept.plan is plan and kept.held and len(kept.firmer_failed) == 1
+
+
+def test_a_negative_slip_margin_is_refused(tmp_path):
+    from omnidex_drake.evaluation.six_tasks import EvalConfig
+
+    with pytest.raises(JobInputError, match="firmer_slip_margin_m must be 0 or more, got -0.01"):
+        run_job(config=JobConfig(firmer_slip_margin_m=-0.01), out_dir=tmp_path)
+    with pytest.raises(ValueError, match="firmer_slip_margin_m must be 0 or more, got nan"):
+        EvalConfig(firmer_slip_margin_m=float("nan")).validate()
+    assert JobConfig().firmer_slip_margin_m == EvalConfig().firmer_slip_margin_m == 0.01

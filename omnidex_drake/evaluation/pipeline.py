@@ -25,8 +25,9 @@ paper's models (DESIGN.md, "Data flow of one grasp"):
 9. **rehearse**: the arm plans with the perceived object pose, X_WH = X_WC · X_CO · X_OH, and
    the planned episode is simulated on the scene as the robot believes it, the object's model
    at that pose (``rehearsal.rehearse``; ``rehearsals`` 0 skips this stage, the paper's
-   method); one that dropped the object or let it slip is repeated with a firmer target
-   force (``rehearsal.rehearse_firmer``, ``firmer_factors``);
+   method); one that dropped the object, let it slip out or held it with a centimetre of slip
+   is repeated with a firmer target force (``rehearsal.rehearse_firmer``, ``firmer_factors``,
+   ``firmer_slip_margin_m``);
 10. **execute**: the force-aware execution of a grasp whose rehearsal held runs on the
    simulated station, at the target force that held (``grasp_episode.execute_plan``;
    unrehearsed: ``run_grasp``).
@@ -218,6 +219,12 @@ class JobConfig:
     # losing none; the 116 firmer rehearsals took 4.1 s each (median) in 19 of the trials
     # (2026-12-24, diagrams/eval_history.md).
     firmer_factors: list[float] = dc.field(default_factory=lambda: [2.0, 4.0])
+    # A rehearsal that held with the object moving at least this far in the palm (m) is
+    # repeated firmer too, and the firmer grip runs where it held with less slip (0: off).
+    # At 1 cm the six-task full method gained two more trials (the Inspire's box in clutter,
+    # the Shadow's cracker-box demo: their rehearsals had held at 20 and 14 mm and the real
+    # runs had failed) and lost none of the 11 trials it touched (2026-12-24).
+    firmer_slip_margin_m: float = 0.01
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
     # The execution (planning, controller, sequencer, target force).
@@ -372,6 +379,10 @@ def run_job(
             raise JobInputError(f"{name} must be at least 1, got {getattr(config, name)}")
     if config.rehearsals < 0:
         raise JobInputError(f"rehearsals must be 0 or more, got {config.rehearsals}")
+    if not (np.isfinite(config.firmer_slip_margin_m) and config.firmer_slip_margin_m >= 0):
+        raise JobInputError(
+            f"firmer_slip_margin_m must be 0 or more, got {config.firmer_slip_margin_m}"
+        )
     if not all(np.isfinite(f) and f > 1.0 for f in config.firmer_factors):
         raise JobInputError(f"firmer_factors must each exceed 1, got {list(config.firmer_factors)}")
     load_hand_spec(config.hand)  # an unknown hand fails here, naming the known ones
@@ -532,13 +543,14 @@ def run_job(
             return None
         rehearsed[0] += 1
         lap(f"rehearse_{k}", r.summary())
-        if not r.held and config.firmer_factors:
+        if config.firmer_factors:
             firmer = itertools.count()
             r = rehearse_firmer(
                 rehearsal=r,
                 grasp=grasp,
                 factors=config.firmer_factors,
                 X_WO_believed=X_WO_planned,
+                slip_margin_m=config.firmer_slip_margin_m,
                 log=lambda line: lap(f"rehearse_{k}_firmer_{next(firmer)}", line),
             )
         if r.held:

@@ -59,7 +59,7 @@ class Rehearsal:
     # How many times the planned target force's safety factor this rehearsal pressed with
     # (1: as planned; rehearse_firmer raises it).
     firmer_by: float = 1.0
-    # The summaries of the firmer rehearsals of the same plan that did not hold.
+    # The summaries of the firmer rehearsals of the same plan that did not take its place.
     firmer_failed: list[str] = dc.field(default_factory=list)
 
     @property
@@ -131,23 +131,27 @@ def rehearse_firmer(
     grasp: RobotGrasp,
     factors: list[float],
     X_WO_believed: RigidTransform | None = None,
+    slip_margin_m: float = 0.0,
     log=None,
 ) -> Rehearsal:
     """Repeats a force-aware ``rehearsal`` that dropped the object or let it slip
     (``FIRMER_MENDS``) with the target force's safety factor times each of ``factors`` in
     turn, skipping a multiplier whose capped F_target is no higher than one already tried;
     returns the first firmer rehearsal that held, else ``rehearsal`` itself with the firmer
-    ones' summaries in ``firmer_failed``. ``log``, if given, is called with each firmer summary."""
+    ones' summaries in ``firmer_failed``. With ``slip_margin_m`` > 0, a rehearsal that held
+    with the object moving at least that far in the palm is repeated too, and a firmer one
+    replaces it only where it held with less slip. ``log``, if given, is called with each
+    firmer summary."""
     config = rehearsal.config
     if config is None:
         raise ValueError("the rehearsal has no execution settings to make firmer")
     if not all(np.isfinite(f) and f > 1.0 for f in factors):
         raise ValueError(f"the firmer rehearsals' factors must each exceed 1, got {factors}")
+    slipping = rehearsal.held and 0 < slip_margin_m <= rehearsal.outcome.slip_m
     if (
-        rehearsal.held
-        or rehearsal.plan.motion is None
+        rehearsal.plan.motion is None
         or not config.force_feedback
-        or rehearsal.outcome.failure not in FIRMER_MENDS
+        or not (slipping or (not rehearsal.held and rehearsal.outcome.failure in FIRMER_MENDS))
     ):
         return rehearsal
     tried = [rehearsal.plan.forces]
@@ -165,7 +169,7 @@ def rehearse_firmer(
         r.firmer_by = float(factor)
         if log is not None:
             log(r.summary())
-        if r.held:
+        if r.held and (not slipping or r.outcome.slip_m < rehearsal.outcome.slip_m):
             r.firmer_failed = failed
             return r
         failed.append(r.summary())

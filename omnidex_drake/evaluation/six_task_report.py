@@ -321,7 +321,13 @@ def write_results(*, rows: Sequence[dict], out_dir: Path, config=None, wall_s: f
             f"Rehearsals: up to {config.rehearsals} grasps per trial simulated on the believed "
             "scene before one runs (evaluation/rehearsal.py); "
             + (
-                "a force-aware one that dropped or slipped repeated at "
+                "a force-aware one that dropped or slipped"
+                + (
+                    f" (or held with {100 * config.firmer_slip_margin_m:g} cm of slip)"
+                    if config.firmer_slip_margin_m
+                    else ""
+                )
+                + " repeated at "
                 + ", ".join(f"{f:g}x" for f in config.firmer_factors)
                 + " the target force's safety factor."
                 if config.firmer_factors

@@ -227,6 +227,9 @@ class EvalConfig:
     # Multipliers of the target force's safety factor a dropped or slipping force-aware
     # rehearsal is repeated with (JobConfig.firmer_factors; empty: off).
     firmer_factors: list[float] = dc.field(default_factory=lambda: list(JobConfig().firmer_factors))
+    # ... and a rehearsal that held with this much slip in the palm (m;
+    # JobConfig.firmer_slip_margin_m; 0: off).
+    firmer_slip_margin_m: float = JobConfig.firmer_slip_margin_m
     # The execution of every trial (force_feedback is set by the variant).
     execution: GraspRunConfig = dc.field(default_factory=GraspRunConfig)
 
@@ -262,6 +265,10 @@ class EvalConfig:
             problems.append(f"rehearsals must be 0 or more, got {self.rehearsals}")
         if not all(math.isfinite(f) and f > 1.0 for f in self.firmer_factors):
             problems.append(f"firmer_factors must each exceed 1, got {list(self.firmer_factors)}")
+        if not (math.isfinite(self.firmer_slip_margin_m) and self.firmer_slip_margin_m >= 0):
+            problems.append(
+                f"firmer_slip_margin_m must be 0 or more, got {self.firmer_slip_margin_m}"
+            )
         if problems:
             raise ValueError("invalid evaluation: " + "; ".join(problems))
 
@@ -344,6 +351,7 @@ def trial_job_config(*, run: TrialRun, config: EvalConfig, prompt_dir: Path) -> 
         rank_candidates=config.rank_candidates,
         rehearsals=config.rehearsals,
         firmer_factors=list(config.firmer_factors),
+        firmer_slip_margin_m=config.firmer_slip_margin_m,
         source=SourceConfig(hallucination=hallucination),
         execution=dc.replace(config.execution),
     )
