@@ -223,7 +223,10 @@ class JobConfig:
     # repeated firmer too, and the firmer grip runs where it held with less slip (0: off).
     # At 1 cm the six-task full method gained two more trials (the Inspire's box in clutter,
     # the Shadow's cracker-box demo: their rehearsals had held at 20 and 14 mm and the real
-    # runs had failed) and lost none of the 11 trials it touched (2026-12-24).
+    # runs had failed) and lost none. Re-run with it: each trial whose executed rehearsal had
+    # held with 1 cm of slip or more (but the paper cup, whose cap leaves no firmer force)
+    # and four whose firmer rehearsal had, which it does not touch: 11, of which four ran a
+    # firmer grip than before and the rest ran as before (2026-12-24).
     firmer_slip_margin_m: float = 0.01
     # The offline human-grasp source (its hallucination model included).
     source: SourceConfig = dc.field(default_factory=SourceConfig)
