@@ -37,6 +37,15 @@ from omnidex_drake.station.scenario import Scenario, ScenarioError, load_scenari
 app = typer.Typer(add_completion=False, no_args_is_help=True, help=__doc__.split("\n\n")[0])
 console = Console()
 
+# ``omnidex run`` and ``omnidex eval``: the job's firmer rehearsals (JobConfig.firmer_factors)
+_FirmerOption = Annotated[
+    bool,
+    typer.Option(
+        help="Repeat a force-aware rehearsal that dropped the object, let it slip or held it "
+        "with 1 cm of slip with a firmer target force (--no-firmer: off)."
+    ),
+]
+
 ScenarioOpt = Annotated[
     Path | None, typer.Option("--scenario", help="Scenario YAML; default: the embedded default.")
 ]
@@ -590,13 +599,7 @@ def run(
             "(0: off, the paper's method)."
         ),
     ] = 20,
-    firmer: Annotated[
-        bool,
-        typer.Option(
-            help="Repeat a force-aware rehearsal that dropped the object or let it slip with a "
-            "firmer target force (--no-firmer: off)."
-        ),
-    ] = True,
+    firmer: _FirmerOption = True,
     recording: Annotated[bool, typer.Option(help="Write the Meshcat recording.html.")] = True,
 ) -> None:
     """The main job: prompt + RGB-D observation → human grasp → perception → transfer →
@@ -683,13 +686,7 @@ def evaluate(
             "(0: off, the paper's method)."
         ),
     ] = 20,
-    firmer: Annotated[
-        bool,
-        typer.Option(
-            help="Repeat a force-aware rehearsal that dropped the object or let it slip with a "
-            "firmer target force (--no-firmer: off)."
-        ),
-    ] = True,
+    firmer: _FirmerOption = True,
     quick: Annotated[
         bool,
         typer.Option(help="A representative subset: the first trial of each task, one hand."),

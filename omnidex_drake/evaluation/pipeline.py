@@ -61,7 +61,12 @@ from omnidex_drake.evaluation.grasp_episode import (
     target_forces,
 )
 from omnidex_drake.evaluation.outcome import GraspOutcome
-from omnidex_drake.evaluation.rehearsal import Rehearsal, rehearse, rehearse_firmer
+from omnidex_drake.evaluation.rehearsal import (
+    Rehearsal,
+    firmer_factors_valid,
+    rehearse,
+    rehearse_firmer,
+)
 from omnidex_drake.generation.human_grasp_source import (
     GraspSourceError,
     NoGraspError,
@@ -386,7 +391,7 @@ def run_job(
         raise JobInputError(
             f"firmer_slip_margin_m must be 0 or more, got {config.firmer_slip_margin_m}"
         )
-    if not all(np.isfinite(f) and f > 1.0 for f in config.firmer_factors):
+    if not firmer_factors_valid(config.firmer_factors):
         raise JobInputError(f"firmer_factors must each exceed 1, got {list(config.firmer_factors)}")
     load_hand_spec(config.hand)  # an unknown hand fails here, naming the known ones
     object_model, mesh_path = _object_model(config, out)
@@ -526,7 +531,7 @@ def run_job(
         result = execute_plan(
             plan=r.plan,
             grasp=grasp,
-            config=r.config or run_config,
+            config=r.config,
             out_dir=out,
             meshcat=meshcat,
             progress=progress,

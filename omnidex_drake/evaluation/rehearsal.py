@@ -54,8 +54,8 @@ class Rehearsal:
     # The rehearsal's outcome; an infeasible plan's failed outcome when there is no motion.
     outcome: GraspOutcome
     # The execution settings the plan's target forces come from: ``execute_plan`` runs the
-    # plan with these (None: the settings it was planned with).
-    config: GraspRunConfig | None = None
+    # plan with these.
+    config: GraspRunConfig
     # How many times the planned target force's safety factor this rehearsal pressed with
     # (1: as planned; rehearse_firmer raises it).
     firmer_by: float = 1.0
@@ -78,6 +78,11 @@ class Rehearsal:
                 f"{max(o.target_force_N.values()):.1f} N"
             )
         return line
+
+
+def firmer_factors_valid(factors) -> bool:
+    """Whether each multiplier raises the force: finite and above 1."""
+    return all(np.isfinite(f) and f > 1.0 for f in factors)
 
 
 # The rehearsal failures a firmer grip can mend: the object fell out of the hand or moved in
@@ -143,9 +148,7 @@ def rehearse_firmer(
     replaces it only where it held with less slip. ``log``, if given, is called with each
     firmer summary."""
     config = rehearsal.config
-    if config is None:
-        raise ValueError("the rehearsal has no execution settings to make firmer")
-    if not all(np.isfinite(f) and f > 1.0 for f in factors):
+    if not firmer_factors_valid(factors):
         raise ValueError(f"the firmer rehearsals' factors must each exceed 1, got {factors}")
     slipping = rehearsal.held and 0 < slip_margin_m <= rehearsal.outcome.slip_m
     if (

@@ -54,6 +54,7 @@ from pydrake.math import RigidTransform
 
 from omnidex_drake.evaluation.grasp_episode import GraspRunConfig
 from omnidex_drake.evaluation.pipeline import JobConfig, job_scenario, run_job
+from omnidex_drake.evaluation.rehearsal import firmer_factors_valid
 from omnidex_drake.generation.human_grasp_source import (
     HallucinationConfig,
     SourceConfig,
@@ -263,7 +264,7 @@ class EvalConfig:
             problems.append(f"processes must be at least 1, got {self.processes}")
         if self.rehearsals < 0:
             problems.append(f"rehearsals must be 0 or more, got {self.rehearsals}")
-        if not all(math.isfinite(f) and f > 1.0 for f in self.firmer_factors):
+        if not firmer_factors_valid(self.firmer_factors):
             problems.append(f"firmer_factors must each exceed 1, got {list(self.firmer_factors)}")
         if not (math.isfinite(self.firmer_slip_margin_m) and self.firmer_slip_margin_m >= 0):
             problems.append(
