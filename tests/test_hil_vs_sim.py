@@ -18,6 +18,7 @@ from omnidex_drake.hardware.hil import (
     HilConfig,
     SimComparison,
     compare_hil_to_sim,
+    final_force_band,
     run_hil_grasp,
     run_sim_grasp,
 )
@@ -89,6 +90,23 @@ def test_the_comparison_flags_a_run_that_differs():
     late = dc.replace(sim, locked=shifted)  # locks 3 periods late
     off = compare_hil_to_sim(hil=late, sim=sim, config=config)
     assert not off.matches and "locked +0.120 s" in off.mismatch
+
+
+def test_the_final_force_band_allows_one_late_reading_and_no_more():
+    # A clean run's verdict: a finger read one period late locks one period's step of spring
+    # force higher than the simulation (the case a loaded real-time loop produced, 2026-12-24);
+    # two periods late, or short of the target, is a failure.
+    config = HilConfig()
+    sim = run_sim_grasp(config=config)
+    band = final_force_band(config=config)
+    step = np.max(np.diff(sim.force, axis=1), axis=1)  # one period of closing (N)
+    final = sim.force[:, -1]
+    assert np.all(step > 1.0)
+    assert np.all((band[:, 0] <= final) & (final <= band[:, 1]))
+    assert np.all(final + step <= band[:, 1])  # one period late: still locked at F_target
+    assert np.all(final + 2 * step > band[:, 1])  # two periods late: an overshoot
+    assert np.all(band[:, 0] == config.target_force_n - config.force_tolerance_n)
+    assert np.all(band[:, 1] < config.target_force_n + config.force_tolerance_n + 1.6)
 
 
 @pytest.mark.parametrize("transport", TRANSPORTS)

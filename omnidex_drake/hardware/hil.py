@@ -29,8 +29,12 @@ are derived below); a clean ``run_hil_grasp`` with ``compare_with_sim`` does so 
 
 The outcome (``HilOutcome``, also ``outcome.json`` and ``forces.png`` in ``out_dir``):
 
-* ``success``: without a fault, every finger locked with its final force within
-  ``force_tolerance_n`` of F_target and no fault; with an injected fault, the safe state
+* ``success``: without a fault, every finger locked with its final force in its band
+  (``final_force_band_n``: from F_target − ``force_tolerance_n`` to F_target +
+  ``force_tolerance_n`` + one period of closing's force, the latency allowance of the
+  comparison below: a finger locks at the first reading at or above F_target, and a reading
+  taken a period late, as a loaded real-time loop can, holds one period's step higher) and no
+  fault; with an injected fault, the safe state
   commanded within two control periods of the fault (for a stalled actuator, of the moment
   the device reports it, ``stall_detect_s`` after the stall began); and in both cases
   ``commands_beyond_limits == 0``;
@@ -165,7 +169,8 @@ class HilConfig:
     # Per-actuator force ceiling (N): the controller's hand.force_limit and the driver's
     # force_ceiling_n (FORCE_SET is never written above it).
     force_ceiling_n: float = 6.0
-    # A locked finger's final force must lie within this of F_target (N).
+    # A locked finger's final force must lie within this of F_target (N), plus above it one
+    # period of closing's force (the latency allowance; module docstring, ``success``).
     force_tolerance_n: float = 1.5
     # Where the virtual object sits, as the share of the way open → closed (0..1).
     contact_fraction: float = 0.5
@@ -210,6 +215,8 @@ class HilOutcome:
     final_force_n: list[float]
     target_force_n: list[float]
     locked: list[bool]
+    # Per finger, the [lowest, highest] final force (N) a clean run may end at (``success``).
+    final_force_band_n: list[list[float]]
     # Updates run and polls that succeeded.
     updates: int
     good_polls: int
@@ -417,6 +424,18 @@ def _sim_tolerances(c: HilConfig, g: _Grasp) -> dict[str, np.ndarray]:
     return out
 
 
+def final_force_band(*, config: HilConfig | None = None) -> np.ndarray:
+    """Per finger (rows, spec order), the [lowest, highest] final force (N) of a clean run
+    that succeeds: F_target − ``force_tolerance_n`` to F_target + ``force_tolerance_n`` + one
+    period of closing's force (the comparison's latency allowance, ``SIM_MATCH_*``)."""
+    c = config or HilConfig()
+    g = _grasp(c)
+    latency_n = _sim_tolerances(c, g)["force"]
+    return np.stack(
+        [g.targets - c.force_tolerance_n, g.targets + c.force_tolerance_n + latency_n], axis=1
+    )
+
+
 def compare_hil_to_sim(
     *, hil: GraspTraces, sim: GraspTraces, config: HilConfig | None = None, start_s: float = 0.0
 ) -> SimComparison:
@@ -588,6 +607,7 @@ def run_hil_grasp(*, config: HilConfig | None = None, out_dir: Path | None = Non
     if reached and "wall" in injected:
         latency_ms = (status.safe_wall_time - (injected["wall"] + detect_s)) * 1e3
     final_force = forces[:, -1] if forces.size else np.full(nf, np.nan)
+    band = final_force_band(config=c)
     failure = ""
     if beyond:
         failure = f"{beyond} command element(s) beyond the limits reached the device"
@@ -604,10 +624,15 @@ def run_hil_grasp(*, config: HilConfig | None = None, out_dir: Path | None = Non
         off = [
             spec.finger_names[k]
             for k in range(nf)
-            if not (locked[k] and abs(final_force[k] - targets[k]) <= c.force_tolerance_n)
+            if not (locked[k] and band[k, 0] <= final_force[k] <= band[k, 1])
         ]
         if off:
-            failure = f"not locked at F_target ± {c.force_tolerance_n} N: {', '.join(off)}"
+            failure = "not locked in the final-force band: " + ", ".join(
+                f"{spec.finger_names[k]} {final_force[k]:.2f} N (band {band[k, 0]:.2f}"
+                f"..{band[k, 1]:.2f}, locked {bool(locked[k])})"
+                for k in range(nf)
+                if spec.finger_names[k] in off
+            )
     sim, comparison = None, None
     if c.compare_with_sim and not fault:
         sim = run_sim_grasp(config=c)
@@ -628,6 +653,7 @@ def run_hil_grasp(*, config: HilConfig | None = None, out_dir: Path | None = Non
         final_force_n=[float(v) for v in final_force],
         target_force_n=[float(v) for v in targets],
         locked=[bool(v) for v in locked],
+        final_force_band_n=[[float(lo), float(hi)] for lo, hi in band],
         updates=int(status.updates),
         good_polls=int(status.good_polls),
         failure=failure,
