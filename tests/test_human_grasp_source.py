@@ -75,8 +75,12 @@ def test_the_demo_hand_is_carried_over_in_the_object_frame():
     source = OfflineHumanGraspSource(geometry=geometry)
     demo = next(iter(source.candidates(X_CO=X_CO, X_WC=X_WC, p_WR=P_WR))).proposal.hand
     X_CO2 = RigidTransform(RollPitchYaw(0.0, 0.0, 1.0), [0.5, 0.1, 0.0])
-    (c,) = list(source.candidates(X_CO=X_CO2, X_WC=X_WC, p_WR=P_WR, demo_hand_O=demo))
-    assert c.description == "demo" and c.proposal is None
+    only = OfflineHumanGraspSource(geometry=geometry, config=SourceConfig(demo_variants_deg=[]))
+    (c,) = list(only.candidates(X_CO=X_CO2, X_WC=X_WC, p_WR=P_WR, demo_hand_O=demo))
+    assert c.description == "demo" and c.proposal is None and c.preferred
+    np.testing.assert_allclose(c.approach_O, demo.X_FM.rotation().col(2))  # the palm's normal
+    first = next(iter(source.candidates(X_CO=X_CO2, X_WC=X_WC, p_WR=P_WR, demo_hand_O=demo)))
+    np.testing.assert_allclose(first.hand_Cg.keypoints, c.hand_Cg.keypoints)
     np.testing.assert_allclose(X_CO2.inverse().multiply(c.hand_Cg.keypoints.T).T, demo.keypoints)
     with pytest.raises(GraspSourceError, match="object frame"):
         next(
@@ -85,6 +89,45 @@ def test_the_demo_hand_is_carried_over_in_the_object_frame():
                     X_CO=X_CO, X_WC=X_WC, p_WR=P_WR, demo_hand_O=demo.transformed(X_CO, "camera")
                 )
             )
+        )
+
+
+@pytest.mark.parametrize(
+    "trial_name, part", [("bottle_body_demo", "body"), ("mug_handle_demo", "handle")]
+)
+def test_after_the_demo_its_grasp_comes_from_nearby_approaches_on_the_part_it_holds(
+    trial_name, part, tmp_path
+):
+    # the one-shot trials' own demos (evaluation/six_tasks.py)
+    from omnidex_drake.evaluation.six_tasks import SUITE, EvalConfig, TrialRun, trial_job_config
+    from omnidex_drake.human import load_hands
+
+    (trial,) = [t for t in SUITE["one_shot"] if t.name == trial_name]
+    run = TrialRun(id="demo", hand="inspire", variant="full", trial=trial, repeat=0, seed=0)
+    (demo,) = load_hands(trial_job_config(run=run, config=EvalConfig(), prompt_dir=tmp_path).demo)
+    geometry = ObjectGeometry(object_name=trial.object)
+    turns = [[0.0, -25.0], [15.0, 0.0]]
+    source = OfflineHumanGraspSource(
+        geometry=geometry, config=SourceConfig(demo_variants_deg=turns)
+    )
+    X_WO = RigidTransform([0.55, 0.0, 0.0])  # upright, O's axes the world's
+    given, *variants = list(source.candidates(X_CO=X_WO, X_WC=X_WC, p_WR=P_WR, demo_hand_O=demo))
+    assert given.description == "demo" and given.preferred
+    assert variants and not any(v.preferred for v in variants)
+    d = given.approach_O
+    tilt0 = np.arcsin(-d[2])
+    for v in variants:
+        (dtilt, dyaw), *_ = [
+            t for t in turns if v.description == f"demo, tilt {t[0]:+g}°, yaw {t[1]:+g}°"
+        ]
+        t = tilt0 + np.radians(dtilt)
+        expected = np.cos(tilt0) * np.cos(t) * np.cos(np.radians(dyaw)) + np.sin(tilt0) * np.sin(t)
+        assert float(v.approach_O @ d) == pytest.approx(expected, abs=1e-6)
+        # the same part held: most fingertips on its surface (finger radius ~8 mm)
+        gaps = geometry.signed_distances(v.proposal.hand.keypoints[[4, 8, 12, 16, 20]], part=part)
+        assert np.sum(gaps < 0.016) >= 3, (v.description, gaps)
+        np.testing.assert_allclose(
+            X_WO.inverse().multiply(v.hand_Cg.keypoints.T).T, v.proposal.hand.keypoints
         )
 
 

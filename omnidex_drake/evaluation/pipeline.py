@@ -34,7 +34,8 @@ paper's models (DESIGN.md, "Data flow of one grasp"):
 
 A grasp candidate that retargeting or the arm's IK rejects gives way to the source's next one
 (``max_candidates``); with ``rank_candidates`` > 1 the checked candidates are gathered and
-the one whose thumb opposes the fingers best runs first; a rehearsal that does not hold the
+the one whose thumb opposes the fingers best runs first (a demo as it is runs before any
+other is gathered: the source's ``GeneratedGrasp.preferred``); a rehearsal that does not hold the
 object passes the turn to the next, and where none of ``rehearsals`` holds, the first
 rehearsed grasp runs. ``run_job`` writes ``outcome.json``
 (the ``JobReport``), ``summary.md``, ``observation.png``, ``forces.png``, ``joints.png`` and
@@ -672,8 +673,8 @@ def run_job(
                     generated_error,
                 )
             )
-            if len(ranked) < config.rank_candidates:
-                continue
+            if len(ranked) < config.rank_candidates and not candidate.preferred:
+                continue  # a demo as it is runs first, ranked against nothing
             executed = execute_best()
             if executed is not None:
                 break

@@ -13,7 +13,10 @@ image's camera frame Cg. Offline, ``OfflineHumanGraspSource`` makes the same two
   and the palm heads for it (for a part whose bounding-box centre the approach passes without
   meeting the part, as through a handle's opening, for the part's own material nearest that
   centre: ``part_aim_inset_m``); for a handover the fingers keep ``free_clearance_m`` from the part
-  the receiver needs; a demo (one-shot) carries the demo's hand over in the object frame;
+  the receiver needs; a demo (one-shot) carries the demo's hand over in the object frame, and
+  then, as an image model given the demo draws the same grasp again, proposes the demo's grasp
+  (the part it holds, the point its palm heads for) from approaches turned a little away from
+  the demo's (``demo_variants_deg``);
 * the object where the generator drew it, X_CgO: the observed pose X_CO, or, with the
   ``HallucinationConfig``, moved on the table and turned about its vertical axis as image
   models do; the hand reconstruction can carry a depth error along the camera ray (what a
@@ -30,6 +33,7 @@ import dataclasses as dc
 from collections.abc import Iterator
 
 import numpy as np
+from pydrake.common.eigen_geometry import AngleAxis
 from pydrake.math import RigidTransform, RotationMatrix
 
 from omnidex_drake.generation.grasp_proposer import (
@@ -105,6 +109,16 @@ class SourceConfig:
     # How many times the fingertip grasp is tried, the palm farther off each time
     # (ProposerConfig.fingertip_steps).
     fingertip_steps: int = ProposerConfig.fingertip_steps
+    # After a demo (one-shot) as it is, the demo's grasp from these approaches: [tilt, yaw]
+    # (deg) added to the demo approach's tilt below the horizontal (clamped to 0..90) and to
+    # its heading about the vertical, in this order; the palm heads for the point the demo's
+    # palm faces, on the part it holds. Empty: the demo only.
+    demo_variants_deg: list[list[float]] = dc.field(
+        default_factory=lambda: [
+            [0.0, 25.0], [0.0, -25.0], [-15.0, 0.0], [15.0, 0.0], [0.0, 50.0], [0.0, -50.0],
+            [-15.0, 25.0], [-15.0, -25.0], [15.0, 25.0], [15.0, -25.0],
+        ]
+    )  # fmt: skip
     # The generated image's perturbation.
     hallucination: HallucinationConfig = dc.field(default_factory=HallucinationConfig)
 
@@ -123,6 +137,9 @@ class GeneratedGrasp:
     approach_O: np.ndarray
     # What this candidate is, in words ("tilt 45°, yaw +25°", "demo").
     description: str
+    # Whether the job runs it before gathering others to rank against it: the grasp the
+    # prompt itself gave (a demo as it is).
+    preferred: bool = False
 
 
 class OfflineHumanGraspSource:
@@ -213,8 +230,9 @@ class OfflineHumanGraspSource:
             part: the part the grasp must hold (None: the whole object).
             target_O: a point in O the palm heads for (a point or mask prompt's 3-D target).
             free_part: the part a handover's receiver needs; no finger comes near it.
-            demo_hand_O: a demo's human hand in the object frame (one-shot): the one
-                candidate, carried over as it is.
+            demo_hand_O: a demo's human hand in the object frame (one-shot): carried over as
+                it is first (``preferred``), then its grasp from the ``demo_variants_deg``
+                approaches (``part``, ``target_O`` and ``free_part`` are not used).
         Raises:
             GraspSourceError: for an unknown part or a bad demo hand.
             NoGraspError: when no approach gives a grasp (raised when the iteration ends
@@ -231,9 +249,11 @@ class OfflineHumanGraspSource:
                 hand_Cg=self._in_generated_image(demo_hand_O, X_CgO),
                 X_CgO=X_CgO,
                 proposal=None,
-                approach_O=M.rotation().col(2) * -1.0,
+                approach_O=M.rotation().col(2),  # the palm normal faces the object
                 description="demo",
+                preferred=True,
             )
+            yield from self._demo_variants(demo=demo_hand_O, X_WO=X_WC @ X_CO, X_CgO=X_CgO)
             return
         for name in (part, free_part):
             if name is not None and name not in self.geometry.parts:
@@ -287,6 +307,73 @@ class OfflineHumanGraspSource:
                 f"no human grasp of the {part or self.geometry.name}: " + "; ".join(reasons[:6])
             )
 
+    def _demo_variants(
+        self, *, demo: HumanHand, X_WO: RigidTransform, X_CgO: RigidTransform
+    ) -> Iterator[GeneratedGrasp]:
+        """The demo's grasp proposed from the ``demo_variants_deg`` approaches (module
+        docstring): the palm heads for the surface point the demo's palm faces, on the part
+        there; an approach that does not come into that surface (``min_facing``), meets
+        another part first, or closes no grasp is left out."""
+        if not self.config.demo_variants_deg:
+            return
+        R_WO = X_WO.rotation()
+        R_OM = demo.X_FM.rotation()
+        d_W = R_WO.multiply(R_OM.col(2))
+        k = demo.keypoints
+        part = self._part_held(k[[4, 8, 12, 16, 20]])
+        palm = k[[0, 5, 9, 13, 17]].mean(axis=0)
+        target = self.geometry.ray_hit(
+            palm - 0.05 * R_OM.col(2), R_OM.col(2), part=part, max_length=0.3
+        )
+        if target is None:  # the palm faces past the part (a handle's opening): its material
+            distance, surface, n = self.geometry.nearest(palm, part=part)
+            target = surface - self.config.part_aim_inset_m * n
+        n_O = self.geometry.nearest(target, part=part)[2]
+        # the thumb's side of the demo (right hand: -y_M), turned with the approach
+        thumb_W = R_WO.multiply(R_OM.col(1) * (-1.0 if demo.handedness == "right" else 1.0))
+        tilt0 = np.degrees(np.arcsin(np.clip(-d_W[2], -1.0, 1.0)))
+        heading0 = np.degrees(np.arctan2(d_W[1], d_W[0]))
+        R_OW = R_WO.inverse()
+        for dtilt, dyaw in self.config.demo_variants_deg:
+            tilt = np.radians(np.clip(tilt0 + dtilt, 0.0, 90.0))
+            heading = np.radians(heading0 + dyaw)
+            v_W = np.array(
+                [
+                    np.cos(tilt) * np.cos(heading),
+                    np.cos(tilt) * np.sin(heading),
+                    -np.sin(tilt),
+                ]
+            )
+            what = f"demo, tilt {dtilt:+g}°, yaw {dyaw:+g}°"
+            v_O = R_OW.multiply(v_W)
+            if -float(v_O @ n_O) < self.config.min_facing:
+                continue
+            if part is not None and self._blocked(target=target, d_O=v_O, part=part):
+                continue
+            up_W = _turned(thumb_W, a=d_W, b=v_W)
+            try:
+                proposal = self._proposer.propose(
+                    approach_O=v_O, up_O=R_OW.multiply(up_W), target_O=target, part=part
+                )
+            except ValueError:
+                continue
+            yield GeneratedGrasp(
+                hand_Cg=self._in_generated_image(proposal.hand, X_CgO),
+                X_CgO=X_CgO,
+                proposal=proposal,
+                approach_O=v_O,
+                description=what,
+            )
+
+    def _part_held(self, tips_O: np.ndarray) -> str | None:
+        """The part nearest most of the fingertips (None for an object without parts)."""
+        if not self.geometry.parts:
+            return None
+        names = sorted(self.geometry.parts)
+        gaps = np.array([np.abs(self.geometry.signed_distances(tips_O, part=q)) for q in names])
+        votes = np.bincount(np.argmin(gaps, axis=0), minlength=len(names))
+        return names[int(np.argmax(votes))]
+
     def _target(self, *, part: str | None, target_O) -> tuple[np.ndarray, np.ndarray | None]:
         """The point the palm heads for and, for a target point, the outward normal there."""
         if target_O is not None:
@@ -334,3 +421,13 @@ class OfflineHumanGraspSource:
         on_part = self.geometry.ray_hit(start, d_O, part=part, max_length=1.0)
         first = self.geometry.ray_hit(start, d_O, max_length=1.0)
         return on_part is None or first is None or float(np.linalg.norm(on_part - first)) > 0.005
+
+
+def _turned(v: np.ndarray, *, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``v`` turned by the smallest rotation that takes the unit vector ``a`` to ``b``."""
+    axis = np.cross(a, b)
+    s, c = float(np.linalg.norm(axis)), float(np.clip(a @ b, -1.0, 1.0))
+    if s < 1e-9:
+        return np.asarray(v, float)
+    R = RotationMatrix(AngleAxis(np.arctan2(s, c), axis / s))
+    return R.multiply(np.asarray(v, float))
