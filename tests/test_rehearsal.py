@@ -134,11 +134,13 @@ def _job(
     rehearsals: int = 20,
     firmer: list[bool] | None = None,
     configs: list | None = None,
+    **job,
 ):
     """Runs the default job with rehearsals whose verdicts are ``held`` in turn (False once
     they run out) and executions that succeed; with ``firmer``, the firmer rehearsals'
     verdicts in turn (off without). Returns the report and the grasps rehearsed and executed,
-    in order; ``configs`` collects the execution settings each execution ran with."""
+    in order; ``configs`` collects the execution settings each execution ran with; ``job``
+    sets other JobConfig fields."""
     rehearsed, executed, firmed = [], [], []
 
     def fake_rehearse(*, grasp, config, **_):
@@ -182,6 +184,7 @@ def _job(
         max_candidates=5,
         rehearsals=rehearsals,
         firmer_factors=[2.0, 4.0] if firmer is not None else [],
+        **job,
     )
     return run_job(config=config, out_dir=tmp_path), rehearsed, executed
 
@@ -201,6 +204,19 @@ def test_when_no_rehearsal_holds_the_first_rehearsed_grasp_runs(monkeypatch, tmp
     assert executed == [rehearsed[0]]
     assert report.rehearsal.startswith("failed_dropped")
     assert report.rehearsed == len(rehearsed)
+
+
+def test_a_demo_runs_first_and_its_grasp_from_nearby_approaches_after_it(monkeypatch, tmp_path):
+    from omnidex_drake.evaluation.six_tasks import SUITE, EvalConfig, TrialRun, trial_job_config
+
+    (trial,) = [t for t in SUITE["one_shot"] if t.name == "can_demo"]
+    run = TrialRun(id="can_demo", hand="inspire", variant="full", trial=trial, repeat=0, seed=0)
+    demo = trial_job_config(run=run, config=EvalConfig(), prompt_dir=tmp_path / "prompt").demo
+    report, rehearsed, executed = _job(monkeypatch, tmp_path, held=[False, True], demo=demo)
+    # the demo is rehearsed before any other candidate is gathered to rank against it
+    assert report.rejected_candidates[0].startswith("demo: rehearsed: failed_dropped")
+    assert len(rehearsed) == 2 and executed == [rehearsed[1]]
+    assert report.success and report.candidate.startswith("demo, tilt ")
 
 
 def test_the_rehearsals_stop_at_their_number(monkeypatch, tmp_path):
