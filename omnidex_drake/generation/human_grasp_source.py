@@ -112,7 +112,8 @@ class SourceConfig:
     # After a demo (one-shot) as it is, the demo's grasp from these approaches: [tilt, yaw]
     # (deg) added to the demo approach's tilt below the horizontal (clamped to 0..90) and to
     # its heading about the vertical, in this order; the palm heads for the point the demo's
-    # palm faces, on the part it holds. Empty: the demo only.
+    # palm faces, on the part it holds. Empty: the demo only. In the six-task evaluation's 36
+    # one-shot rows these gained 7 trials and lost none (2026-12-24, diagrams/eval_history.md).
     demo_variants_deg: list[list[float]] = dc.field(
         default_factory=lambda: [
             [0.0, 25.0], [0.0, -25.0], [-15.0, 0.0], [15.0, 0.0], [0.0, 50.0], [0.0, -50.0],
