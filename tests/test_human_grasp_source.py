@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw
 
+from omnidex_drake.generation.grasp_proposer import HumanGraspProposer
 from omnidex_drake.generation.human_grasp_source import (
     GraspSourceError,
     HallucinationConfig,
@@ -129,6 +130,23 @@ def test_after_the_demo_its_grasp_comes_from_nearby_approaches_on_the_part_it_ho
         np.testing.assert_allclose(
             X_WO.inverse().multiply(v.hand_Cg.keypoints.T).T, v.proposal.hand.keypoints
         )
+
+
+def test_a_demo_from_straight_above_is_turned_about_the_vertical_and_never_repeated():
+    geometry = ObjectGeometry(object_name="can")
+    proposer = HumanGraspProposer(geometry=geometry)
+    demo = proposer.propose(approach_O=[0.0, 0.0, -1.0], up_O=[1.0, 0.0, 0.0]).hand
+    source = OfflineHumanGraspSource(geometry=geometry)
+    X_WO = RigidTransform([0.55, 0.0, 0.0])
+    given, *variants = list(source.candidates(X_CO=X_WO, X_WC=X_WC, p_WR=P_WR, demo_hand_O=demo))
+    # the tilts past 90° clamp to the demo's own approach: those variants are left out
+    assert not any("tilt +15°" in v.description for v in variants)
+    yawed = [v for v in variants if v.description.startswith("demo, tilt +0°")]
+    assert len(yawed) == 4 and all(v.approach_O[2] == pytest.approx(-1.0) for v in yawed)
+    hands = [given.hand_Cg.keypoints] + [v.hand_Cg.keypoints for v in variants]
+    for i in range(len(hands)):  # every grasp a different one
+        for j in range(i):
+            assert np.abs(hands[i] - hands[j]).max() > 0.005, (i, j)
 
 
 def test_hallucination_moves_the_object_within_its_bounds_and_the_hand_with_it():

@@ -333,8 +333,11 @@ class OfflineHumanGraspSource:
         # the thumb's side of the demo (right hand: -y_M), turned with the approach
         thumb_W = R_WO.multiply(R_OM.col(1) * (-1.0 if demo.handedness == "right" else 1.0))
         tilt0 = np.degrees(np.arcsin(np.clip(-d_W[2], -1.0, 1.0)))
-        heading0 = np.degrees(np.arctan2(d_W[1], d_W[0]))
+        # the approach's heading about the vertical (from straight above: the fingers')
+        ahead_W = d_W if np.hypot(d_W[0], d_W[1]) > 1e-3 else R_WO.multiply(R_OM.col(0))
+        heading0 = np.degrees(np.arctan2(ahead_W[1], ahead_W[0]))
         R_OW = R_WO.inverse()
+        seen = [(d_W, thumb_W)]  # approach and thumb directions already taken
         for dtilt, dyaw in self.config.demo_variants_deg:
             tilt = np.radians(np.clip(tilt0 + dtilt, 0.0, 90.0))
             heading = np.radians(heading0 + dyaw)
@@ -352,6 +355,13 @@ class OfflineHumanGraspSource:
             if part is not None and self._blocked(target=target, d_O=v_O, part=part):
                 continue
             up_W = _turned(thumb_W, a=d_W, b=v_W)
+            if tilt > np.radians(90.0) - 1e-9:  # from straight above the yaw turns the thumb
+                up_W = RotationMatrix.MakeZRotation(np.radians(dyaw)).multiply(up_W)
+            if any(
+                np.allclose(v_W, v, atol=1e-6) and np.allclose(up_W, u, atol=1e-6) for v, u in seen
+            ):
+                continue  # a clamped tilt gave an approach already taken
+            seen.append((v_W, up_W))
             try:
                 proposal = self._proposer.propose(
                     approach_O=v_O, up_O=R_OW.multiply(up_W), target_O=target, part=part
