@@ -250,7 +250,7 @@ class OfflineHumanGraspSource:
                 hand_Cg=self._in_generated_image(demo_hand_O, X_CgO),
                 X_CgO=X_CgO,
                 proposal=None,
-                approach_O=M.rotation().col(2),  # the palm normal faces the object
+                approach_O=np.array(M.rotation().matrix()[:, 2]),  # the palm faces the object
                 description="demo",
                 preferred=True,
             )
@@ -318,23 +318,22 @@ class OfflineHumanGraspSource:
         if not self.config.demo_variants_deg:
             return
         R_WO = X_WO.rotation()
-        R_OM = demo.X_FM.rotation()
-        d_W = R_WO.multiply(R_OM.col(2))
+        # the wrist frame's axes in O, copied (col() views memory a temporary may free)
+        x_M, y_M, z_M = (np.array(demo.X_FM.rotation().matrix()[:, i]) for i in range(3))
+        d_W = R_WO.multiply(z_M)
         k = demo.keypoints
         part = self._part_held(k[[4, 8, 12, 16, 20]])
         palm = k[[0, 5, 9, 13, 17]].mean(axis=0)
-        target = self.geometry.ray_hit(
-            palm - 0.05 * R_OM.col(2), R_OM.col(2), part=part, max_length=0.3
-        )
+        target = self.geometry.ray_hit(palm - 0.05 * z_M, z_M, part=part, max_length=0.3)
         if target is None:  # the palm faces past the part (a handle's opening): its material
             distance, surface, n = self.geometry.nearest(palm, part=part)
             target = surface - self.config.part_aim_inset_m * n
         n_O = self.geometry.nearest(target, part=part)[2]
         # the thumb's side of the demo (right hand: -y_M), turned with the approach
-        thumb_W = R_WO.multiply(R_OM.col(1) * (-1.0 if demo.handedness == "right" else 1.0))
+        thumb_W = R_WO.multiply(y_M * (-1.0 if demo.handedness == "right" else 1.0))
         tilt0 = np.degrees(np.arcsin(np.clip(-d_W[2], -1.0, 1.0)))
         # the approach's heading about the vertical (from straight above: the fingers')
-        ahead_W = d_W if np.hypot(d_W[0], d_W[1]) > 1e-3 else R_WO.multiply(R_OM.col(0))
+        ahead_W = d_W if np.hypot(d_W[0], d_W[1]) > 1e-3 else R_WO.multiply(x_M)
         heading0 = np.degrees(np.arctan2(ahead_W[1], ahead_W[0]))
         R_OW = R_WO.inverse()
         seen = [(d_W, thumb_W)]  # approach and thumb directions already taken
