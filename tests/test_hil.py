@@ -50,6 +50,24 @@ def test_clean_grasp_locks_every_finger(tmp_path, transport):
     assert (tmp_path / "forces.png").stat().st_size > 1000
 
 
+def test_a_clean_run_whose_fingers_cannot_reach_f_target_fails_naming_them(tmp_path):
+    # F_target above the force ceiling: no finger can lock, and the verdict says so
+    config = HilConfig(
+        transport="serial",
+        timeout_s=CLEAN_TIMEOUT_S,
+        retries=CLEAN_RETRIES,
+        stale_periods=CLEAN_STALE_PERIODS,
+        target_force_n=9.0,
+        compare_with_sim=False,
+    )
+    outcome = run_hil_grasp(config=config, out_dir=tmp_path)
+    assert not outcome.success and not any(outcome.locked)
+    assert outcome.failure.startswith("not locked in the final-force band: thumb ")
+    assert "(band 7.50.." in outcome.failure and "locked False" in outcome.failure
+    assert all(f <= config.force_ceiling_n + 0.05 for f in outcome.final_force_n)
+    assert outcome.commands_beyond_limits == 0
+
+
 @pytest.mark.parametrize(
     ("transport", "fault", "reason"),
     [("serial", "no-reply", "timeout"), ("can", "error-bits", "device")],

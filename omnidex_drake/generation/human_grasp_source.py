@@ -326,7 +326,7 @@ class OfflineHumanGraspSource:
         palm = k[[0, 5, 9, 13, 17]].mean(axis=0)
         target = self.geometry.ray_hit(palm - 0.05 * z_M, z_M, part=part, max_length=0.3)
         if target is None:  # the palm faces past the part (a handle's opening): its material
-            distance, surface, n = self.geometry.nearest(palm, part=part)
+            _, surface, n = self.geometry.nearest(palm, part=part)
             target = surface - self.config.part_aim_inset_m * n
         n_O = self.geometry.nearest(target, part=part)[2]
         # the thumb's side of the demo (right hand: -y_M), turned with the approach

@@ -622,16 +622,13 @@ def run_hil_grasp(*, config: HilConfig | None = None, out_dir: Path | None = Non
         failure = f"fault in a clean run: {status.reason}"
     else:
         off = [
-            spec.finger_names[k]
-            for k in range(nf)
-            if not (locked[k] and band[k, 0] <= final_force[k] <= band[k, 1])
+            k for k in range(nf) if not (locked[k] and band[k, 0] <= final_force[k] <= band[k, 1])
         ]
         if off:
             failure = "not locked in the final-force band: " + ", ".join(
                 f"{spec.finger_names[k]} {final_force[k]:.2f} N (band {band[k, 0]:.2f}"
                 f"..{band[k, 1]:.2f}, locked {bool(locked[k])})"
-                for k in range(nf)
-                if spec.finger_names[k] in off
+                for k in off
             )
     sim, comparison = None, None
     if c.compare_with_sim and not fault:
