@@ -188,8 +188,7 @@ class OfflineHumanGraspSource:
             for yaw in self.config.yaws_deg:
                 c, s = np.cos(np.radians(yaw)), np.sin(np.radians(yaw))
                 r = np.array([c * reach[0] - s * reach[1], s * reach[0] + c * reach[1], 0.0])
-                t = np.radians(tilt)
-                d = np.cos(t) * r + np.sin(t) * np.array([0.0, 0.0, -1.0])
+                d = _tilted(r, np.radians(tilt))
                 up = np.array([0.0, 0.0, 1.0]) if tilt < 80.0 else r
                 out.append((d, up, f"tilt {tilt:g}°, yaw {yaw:+g}°"))
         return out
@@ -296,13 +295,7 @@ class OfflineHumanGraspSource:
                     reasons.append(f"{what}: a finger comes {1000 * gap:.0f} mm from {free_part}")
                     continue
             produced += 1
-            yield GeneratedGrasp(
-                hand_Cg=self._in_generated_image(proposal.hand, X_CgO),
-                X_CgO=X_CgO,
-                proposal=proposal,
-                approach_O=d_O,
-                description=what,
-            )
+            yield self._generated(proposal, X_CgO=X_CgO, what=what)
         if produced == 0:
             raise NoGraspError(
                 f"no human grasp of the {part or self.geometry.name}: " + "; ".join(reasons[:6])
@@ -340,13 +333,7 @@ class OfflineHumanGraspSource:
         for dtilt, dyaw in self.config.demo_variants_deg:
             tilt = np.radians(np.clip(tilt0 + dtilt, 0.0, 90.0))
             heading = np.radians(heading0 + dyaw)
-            v_W = np.array(
-                [
-                    np.cos(tilt) * np.cos(heading),
-                    np.cos(tilt) * np.sin(heading),
-                    -np.sin(tilt),
-                ]
-            )
+            v_W = _tilted(np.array([np.cos(heading), np.sin(heading), 0.0]), tilt)
             what = f"demo, tilt {dtilt:+g}°, yaw {dyaw:+g}°"
             v_O = R_OW.multiply(v_W)
             if -float(v_O @ n_O) < self.config.min_facing:
@@ -367,13 +354,19 @@ class OfflineHumanGraspSource:
                 )
             except ValueError:
                 continue
-            yield GeneratedGrasp(
-                hand_Cg=self._in_generated_image(proposal.hand, X_CgO),
-                X_CgO=X_CgO,
-                proposal=proposal,
-                approach_O=v_O,
-                description=what,
-            )
+            yield self._generated(proposal, X_CgO=X_CgO, what=what)
+
+    def _generated(
+        self, proposal: HumanGraspProposal, *, X_CgO: RigidTransform, what: str
+    ) -> GeneratedGrasp:
+        """The proposal as the generated image shows it."""
+        return GeneratedGrasp(
+            hand_Cg=self._in_generated_image(proposal.hand, X_CgO),
+            X_CgO=X_CgO,
+            proposal=proposal,
+            approach_O=proposal.approach_O,
+            description=what,
+        )
 
     def _part_held(self, tips_O: np.ndarray) -> str | None:
         """The part nearest most of the fingertips (None for an object without parts)."""
@@ -441,3 +434,8 @@ def _turned(v: np.ndarray, *, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         return np.asarray(v, float)
     R = RotationMatrix(AngleAxis(np.arctan2(s, c), axis / s))
     return R.multiply(np.asarray(v, float))
+
+
+def _tilted(r: np.ndarray, tilt: float) -> np.ndarray:
+    """The horizontal unit direction ``r`` tilted down by ``tilt`` (rad)."""
+    return np.cos(tilt) * r + np.sin(tilt) * np.array([0.0, 0.0, -1.0])

@@ -429,7 +429,10 @@ def final_force_band(*, config: HilConfig | None = None) -> np.ndarray:
     that succeeds: F_target − ``force_tolerance_n`` to F_target + ``force_tolerance_n`` + one
     period of closing's force (the comparison's latency allowance, ``SIM_MATCH_*``)."""
     c = config or HilConfig()
-    g = _grasp(c)
+    return _final_force_band(c, _grasp(c))
+
+
+def _final_force_band(c: HilConfig, g: _Grasp) -> np.ndarray:
     latency_n = _sim_tolerances(c, g)["force"]
     return np.stack(
         [g.targets - c.force_tolerance_n, g.targets + c.force_tolerance_n + latency_n], axis=1
@@ -607,7 +610,7 @@ def run_hil_grasp(*, config: HilConfig | None = None, out_dir: Path | None = Non
     if reached and "wall" in injected:
         latency_ms = (status.safe_wall_time - (injected["wall"] + detect_s)) * 1e3
     final_force = forces[:, -1] if forces.size else np.full(nf, np.nan)
-    band = final_force_band(config=c)
+    band = _final_force_band(c, g)
     failure = ""
     if beyond:
         failure = f"{beyond} command element(s) beyond the limits reached the device"
